@@ -1,0 +1,22 @@
+#pragma once
+// Execution/memory spaces and the View types every kernel uses.
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+
+namespace pdimpact {
+
+using ExecSpace = Kokkos::DefaultExecutionSpace;
+using MemSpace = ExecSpace::memory_space;
+using HostSpace = Kokkos::HostSpace;
+
+using NodeRange = Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<int>>;
+
+/// Per-node 3-vectors (reference position, displacement, velocity, force), node-major.
+using VectorField = Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace>;
+using ScalarField = Kokkos::View<double*, MemSpace>;
+using IndexField = Kokkos::View<int*, MemSpace>;
+/// CSR row offsets; 64-bit so that bond counts above 2^31 work.
+using OffsetField = Kokkos::View<std::int64_t*, MemSpace>;
+using FlagField = Kokkos::View<std::uint8_t*, MemSpace>;
+
+}  // namespace pdimpact

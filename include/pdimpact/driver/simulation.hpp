@@ -1,0 +1,110 @@
+#pragma once
+// A simulation assembled from a validated deck: the model (nodes, bonds, materials, boundary
+// conditions) and the explicit time loop with its output.
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "pdimpact/core/phase_timer.hpp"
+#include "pdimpact/family/bond_list.hpp"
+#include "pdimpact/geometry/node_set.hpp"
+#include "pdimpact/geometry/nodes.hpp"
+#include "pdimpact/geometry/region.hpp"
+#include "pdimpact/input/deck.hpp"
+#include "pdimpact/material/pmb.hpp"
+#include "pdimpact/material/pmb_properties.hpp"
+#include "pdimpact/solver/boundary_conditions.hpp"
+#include "pdimpact/solver/pmb_bond_force.hpp"
+
+namespace pdimpact {
+
+struct OutputSettings {
+  std::string directory;
+  int snapshots = 10;
+  std::vector<std::string> fields;
+  int history_interval = 10;
+  double progress_interval = 5.0;  // wall seconds
+};
+
+struct RunSummary {
+  long steps = 0;
+  double time = 0;
+  double wall_seconds = 0;
+  double kinetic_energy = 0;
+  double strain_energy = 0;
+  std::int64_t broken_bonds = 0;
+  double max_damage = 0;
+};
+
+class Simulation {
+ public:
+  /// Builds the model; throws InputError for decks that validate but make no sense.
+  explicit Simulation(const input::Deck& deck);
+
+  /// `pdimpact check`: derived values (counts, horizon, bond constants, time step, memory).
+  void print_check(std::ostream& os) const;
+  /// Runs to the end, writing fields, histories and the summary; progress goes to `log`.
+  RunSummary run(std::ostream& log);
+
+  // Stepping, for tests and benchmarks. The constructor leaves the state at t = 0 with forces
+  // evaluated.
+  void step();
+  long step_count() const { return step_; }
+  long total_steps() const { return total_steps_; }
+  double time() const { return time_; }
+  double time_step() const { return dt_; }
+  double stable_time_step() const { return stable_dt_; }
+  double horizon() const { return horizon_; }
+  double grid_spacing() const { return grid_spacing_; }
+
+  double kinetic_energy() const;
+  double strain_energy() const;
+  std::array<double, 3> linear_momentum() const;
+  std::int64_t broken_bonds() const { return broken_bond_count(bond_data()); }
+  BondKernelData bond_data() const;
+
+  const Nodes& nodes() const { return nodes_; }
+  const BondList& bonds() const { return bonds_; }
+  const NodeProperties& properties() const { return properties_; }
+  const std::vector<PmbMaterial>& materials() const { return materials_; }
+  const std::vector<NodeSet>& node_sets() const { return node_sets_; }
+  const VectorField& displacement() const { return u_; }
+  const VectorField& velocity() const { return v_; }
+  const VectorField& force() const { return f_; }
+  const PhaseTimer& timers() const { return timers_; }
+  PhaseTimer& timers() { return timers_; }
+  /// Bytes held by node and bond arrays.
+  std::size_t node_bytes() const;
+  std::size_t bond_bytes() const;
+
+ private:
+  void compute_forces();
+  void apply_constraints(double time);
+  std::vector<double> history_row() const;
+  std::vector<std::string> history_columns() const;
+
+  std::string file_;
+  std::string title_;
+  double grid_spacing_ = 0;
+  double horizon_ = 0;
+  std::vector<PmbMaterial> materials_;
+  std::vector<Region> regions_;
+  Nodes nodes_;
+  BondList bonds_;
+  NodeProperties properties_;
+  std::vector<NodeSet> node_sets_;
+  std::vector<BoundaryCondition> conditions_;
+  OutputSettings output_;
+
+  VectorField u_, v_, y_, f_;
+  double stable_dt_ = 0;
+  double safety_factor_ = 0.8;
+  double dt_ = 0;
+  long total_steps_ = 0;
+  long step_ = 0;
+  double time_ = 0;
+  PhaseTimer timers_;
+};
+
+}  // namespace pdimpact

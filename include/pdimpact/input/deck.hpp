@@ -1,0 +1,70 @@
+#pragma once
+// A validated input deck and typed, path-aware access to its sections.
+#include <Teuchos_ParameterList.hpp>
+#include <Teuchos_RCP.hpp>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "pdimpact/core/units.hpp"
+#include "pdimpact/input/schema.hpp"
+
+namespace pdimpact::input {
+
+/// Read access to one validated sublist. Every accessor knows the parameter's path, so the
+/// semantic checks components make after validation name it too.
+class Section {
+ public:
+  Section(const Teuchos::ParameterList& list, std::string path, std::string file)
+      : list_(&list), path_(std::move(path)), file_(std::move(file)) {}
+
+  bool has(const std::string& name) const { return list_->isParameter(name); }
+  double quantity(const std::string& name, units::Dimension d) const;
+  std::vector<double> vector(const std::string& name, units::Dimension d, int n) const;
+  std::array<double, 3> vector3(const std::string& name, units::Dimension d) const;
+  /// A length written either with a unit or as "<number> dx" (times `grid_spacing`).
+  double length_or_grid_multiple(const std::string& name, double grid_spacing) const;
+  double real(const std::string& name) const;
+  int integer(const std::string& name) const;
+  bool boolean(const std::string& name) const;
+  std::string text(const std::string& name) const;
+
+  Section sublist(const std::string& name) const;
+  /// Names of the sublists, in deck order (materials, regions, ...).
+  std::vector<std::string> sublist_names() const;
+
+  std::string path_of(const std::string& name) const;
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  /// Throws an InputError for parameter `name` of this section.
+  [[noreturn]] void fail(const std::string& name, const std::string& message) const;
+
+ private:
+  const Teuchos::ParameterList* list_;
+  std::string path_;
+  std::string file_;
+};
+
+class Deck {
+ public:
+  /// Reads and validates an XML deck. Throws InputError listing every problem found.
+  static Deck load(const std::string& file, const Schema& schema);
+  /// The same from XML text; `name` stands for the file in messages.
+  static Deck parse(const std::string& xml, const std::string& name, const Schema& schema);
+
+  Section root() const { return Section(*list_, "", file_); }
+  const Teuchos::ParameterList& list() const { return *list_; }
+  const std::string& file() const { return file_; }
+  /// The fully defaulted deck as XML.
+  std::string to_xml() const;
+
+ private:
+  Deck(Teuchos::RCP<Teuchos::ParameterList> list, std::string file)
+      : list_(std::move(list)), file_(std::move(file)) {}
+  static Deck validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::string& file,
+                        const Schema& schema);
+  Teuchos::RCP<Teuchos::ParameterList> list_;
+  std::string file_;
+};
+
+}  // namespace pdimpact::input

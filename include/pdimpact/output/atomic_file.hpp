@@ -1,0 +1,19 @@
+#pragma once
+// Output files are complete or absent: each is written under a temporary name and renamed into
+// place only once it has been written and closed without error.
+#include <functional>
+#include <string>
+
+namespace pdimpact::output {
+
+/// Calls `write(temporary_path)` then renames the temporary to `path`. On any failure the
+/// temporary is removed and a RunError names the file.
+void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+/// Writes `text` to `path` atomically.
+void write_text_atomically(const std::string& path, const std::string& text);
+
+/// Creates a directory (and parents); RunError when impossible.
+void make_directory(const std::string& path);
+
+}  // namespace pdimpact::output

@@ -1,0 +1,44 @@
+#pragma once
+// Field snapshots in HDF5 with an XDMF index that ParaView opens (File > Open > fields.xdmf,
+// "Xdmf Reader"). The node coordinates go to mesh.h5 once; each snapshot is its own file
+// snapshot_<step>.h5, and fields.xdmf is rewritten after each, listing complete snapshots only.
+#include <string>
+#include <vector>
+
+#include "pdimpact/core/types.hpp"
+
+namespace pdimpact::output {
+
+struct FieldData {
+  std::string name;  // dataset name, e.g. "displacement"
+  int components = 1;
+  std::vector<double> values;  // node-major, count * components
+};
+
+class FieldWriter {
+ public:
+  /// Writes mesh.h5 (coordinates, volume, material, region) into `directory`.
+  FieldWriter(std::string directory, const VectorField& x, const ScalarField& volume,
+              const IndexField& material, const IndexField& region);
+
+  /// Writes one snapshot and updates fields.xdmf.
+  void write(long step, double time, const std::vector<FieldData>& fields);
+
+  const std::string& directory() const { return directory_; }
+  int node_count() const { return node_count_; }
+
+ private:
+  struct Entry {
+    long step;
+    double time;
+    std::string file;
+    std::vector<std::pair<std::string, int>> fields;
+  };
+  void write_xdmf() const;
+
+  std::string directory_;
+  int node_count_;
+  std::vector<Entry> snapshots_;
+};
+
+}  // namespace pdimpact::output

@@ -1,0 +1,54 @@
+#pragma once
+// Boundary conditions on node sets: fixed components, prescribed velocity (ramped or a half-sine
+// pulse), an initial velocity field v = v0 + G (x - origin), and a body force density.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "pdimpact/core/types.hpp"
+#include "pdimpact/geometry/node_set.hpp"
+#include "pdimpact/input/deck.hpp"
+#include "pdimpact/input/schema.hpp"
+
+namespace pdimpact {
+
+struct BoundaryCondition {
+  enum class Type { Fixed, PrescribedVelocity, InitialVelocity, BodyForce };
+  enum class Profile { Ramp, HalfSine };
+
+  std::string name;
+  Type type = Type::Fixed;
+  int node_set = 0;
+  std::array<bool, 3> components{true, true, true};  // Fixed, PrescribedVelocity
+  std::array<double, 3> value{};    // velocity [m/s] or force density [N/m^3]
+  Profile profile = Profile::Ramp;  // PrescribedVelocity, BodyForce
+  double ramp_time = 0;             // [s]: linear rise from zero
+  double duration = 0;              // [s]: half-sine length
+  std::array<double, 9> gradient{};  // InitialVelocity, row-major dv_i/dx_j [1/s]
+  std::array<double, 3> origin{};
+
+  /// Time function multiplying `value`.
+  double factor(double time) const;
+  bool constrains_velocity() const {
+    return type == Type::Fixed || type == Type::PrescribedVelocity;
+  }
+};
+
+input::SchemaPtr boundary_condition_schema();
+BoundaryCondition read_boundary_condition(const input::Section& s,
+                                          const std::vector<NodeSet>& node_sets);
+
+/// Sets the constrained velocity components of the condition's nodes for time `time`.
+void apply_velocity_constraint(const BoundaryCondition& bc, const NodeSet& set,
+                               const VectorField& v, double time);
+/// Adds the body force density at `time` to `force`.
+void apply_body_force(const BoundaryCondition& bc, const NodeSet& set, const VectorField& force,
+                      double time);
+/// Sets the initial velocity field on the condition's nodes.
+void apply_initial_velocity(const BoundaryCondition& bc, const NodeSet& set, const VectorField& x,
+                            const VectorField& v);
+/// Force the supports exert on the set: -sum_i V_i f_i over the constrained nodes [N].
+std::array<double, 3> reaction_force(const NodeSet& set, const ScalarField& volume,
+                                     const VectorField& force);
+
+}  // namespace pdimpact

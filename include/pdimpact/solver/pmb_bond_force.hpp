@@ -1,0 +1,54 @@
+#pragma once
+// The PMB bond loop: the physics of one bond as small inline functions, and the labelled kernels
+// that sweep the full bond list with them.
+#include "pdimpact/core/math.hpp"
+#include "pdimpact/core/types.hpp"
+#include "pdimpact/family/bond_list.hpp"
+#include "pdimpact/material/pmb_properties.hpp"
+
+namespace pdimpact {
+
+/// Bond constants are symmetric in (i, j), so both stored copies of a bond see the same values.
+KOKKOS_INLINE_FUNCTION double bond_stiffness(double ki, double kj) { return 0.5 * (ki + kj); }
+KOKKOS_INLINE_FUNCTION double bond_critical_stretch(double si, double sj) {
+  return si < sj ? si : sj;
+}
+/// Micro-potential of a bond per unit volume squared: w = c s^2 |xi| / 2.
+KOKKOS_INLINE_FUNCTION double bond_energy(double c, double stretch, double length) {
+  return 0.5 * c * stretch * stretch * length;
+}
+
+/// Everything the bond kernels read: current positions and the per-node and per-bond constants.
+struct BondKernelData {
+  VectorField y;  // current position x + u
+  ScalarField volume;
+  ScalarField stiffness;
+  ScalarField critical_stretch;
+  OffsetField offsets;
+  IndexField neighbors;
+  ScalarField inv_length;
+  FlagField broken;
+};
+
+/// Force density on each node from its bonds; breaks bonds whose stretch exceeds s0 (tension).
+/// Returns nothing; writes `force` (overwritten, not accumulated).
+void compute_bond_forces(const BondKernelData& data, const VectorField& force, int count);
+
+/// Strain energy density W_i = 1/2 sum_j w_ij V_j of each node [J/m^3].
+void compute_strain_energy_density(const BondKernelData& data, const ScalarField& energy,
+                                   int count);
+
+/// Total strain energy sum_i W_i V_i [J].
+double total_strain_energy(const BondKernelData& data, int count);
+
+/// Fraction of each node's bonds that are broken.
+void compute_damage(const BondKernelData& data, const ScalarField& damage, int count);
+
+/// Number of broken bonds (each physical bond counted once).
+std::int64_t broken_bond_count(const BondKernelData& data);
+
+/// Silling-Askari stable step min_i sqrt(2 rho_i / sum_j V_j c_ij / |xi_ij|) [s], before the
+/// safety factor.
+double stable_time_step(const BondKernelData& data, const ScalarField& density, int count);
+
+}  // namespace pdimpact

@@ -1,0 +1,36 @@
+add_library(pdimpact_core
+  core/units.cpp
+  input/schema.cpp
+  input/validate.cpp
+  input/deck.cpp
+  geometry/region.cpp
+  geometry/node_set.cpp
+  family/bond_list.cpp
+  material/pmb.cpp
+  material/pmb_properties.cpp
+  solver/pmb_bond_force.cpp
+  solver/boundary_conditions.cpp
+  solver/integrator.cpp
+  output/atomic_file.cpp
+  output/field_writer.cpp
+  output/history_writer.cpp
+  driver/deck_schema.cpp
+  driver/simulation.cpp
+  driver/run.cpp
+  driver/progress.cpp
+  driver/check_report.cpp
+)
+target_include_directories(pdimpact_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(pdimpact_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS}
+  ${Trilinos_TPL_INCLUDE_DIRS} ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(pdimpact_core PUBLIC ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES}
+  OpenMP::OpenMP_CXX MPI::MPI_CXX MPI::MPI_C ${HDF5_C_LIBRARIES})
+target_compile_definitions(pdimpact_core PUBLIC ${HDF5_C_DEFINITIONS})
+target_compile_options(pdimpact_core PRIVATE -Wall -Wextra)
+if(PDIMPACT_NATIVE)
+  target_compile_options(pdimpact_core PUBLIC -march=native)
+endif()
+
+add_executable(pdimpact main.cpp)
+target_link_libraries(pdimpact PRIVATE pdimpact_core)
+target_compile_options(pdimpact PRIVATE -Wall -Wextra)

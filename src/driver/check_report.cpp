@@ -1,0 +1,87 @@
+// `pdimpact check`: the derived values a user should see before a long run.
+#include <Kokkos_Core.hpp>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+
+#include "pdimpact/driver/simulation.hpp"
+
+namespace pdimpact {
+
+void Simulation::print_check(std::ostream& os) const {
+  using units::format;
+  const int n = nodes_.count;
+  const auto offsets = bonds_.offsets;
+  int min_bonds = 0, max_bonds = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::min_family", NodeRange(0, n),
+      KOKKOS_LAMBDA(int i, int& m) {
+        const int c = static_cast<int>(offsets(i + 1) - offsets(i));
+        m = c < m ? c : m;
+      },
+      Kokkos::Min<int>(min_bonds));
+  Kokkos::parallel_reduce(
+      "pdimpact::max_family", NodeRange(0, n),
+      KOKKOS_LAMBDA(int i, int& m) {
+        const int c = static_cast<int>(offsets(i + 1) - offsets(i));
+        m = c > m ? c : m;
+      },
+      Kokkos::Max<int>(max_bonds));
+
+  os << std::setprecision(6);
+  os << "Derived values\n"
+     << "  nodes:                 " << n << "\n"
+     << "  bonds:                 " << bonds_.count() / 2 << " (" << bonds_.count()
+     << " stored, each at both ends)\n"
+     << "  family size:           mean " << (n ? static_cast<double>(bonds_.count()) / n : 0)
+     << ", min " << min_bonds << ", max " << max_bonds << "\n"
+     << "  grid spacing:          " << format(grid_spacing_, units::kLength) << "\n"
+     << "  horizon:               " << format(horizon_, units::kLength) << " = "
+     << horizon_ / grid_spacing_ << " grid spacings\n";
+  for (const auto& r : regions_) {
+    os << "  region " << r.name << ": " << r.counts[0] << " x " << r.counts[1] << " x "
+       << r.counts[2] << " nodes, spacing " << format(r.spacing[0], units::kLength) << ", "
+       << format(r.spacing[1], units::kLength) << ", " << format(r.spacing[2], units::kLength)
+       << ", material " << materials_[r.material].name << "\n";
+  }
+  const double continuum = continuum_family_moment(horizon_);
+  for (const auto& m : materials_) {
+    os << "  material " << m.name << " (PMB): density " << format(m.density, units::kDensity)
+       << ", K " << format(m.bulk_modulus, units::kPressure) << ", E = 1.5 K "
+       << format(m.youngs_modulus(), units::kPressure) << ", nu 0.25\n"
+       << "    continuum micromodulus c = 18K/(pi delta^4): "
+       << format(m.continuum_micromodulus(horizon_), {-5, 1, -2}) << "\n";
+    for (const auto& r : regions_) {
+      if (&materials_[r.material] != &m) continue;
+      os << "    lattice quadrature of region " << r.name << ": sum |xi| V / (pi delta^4) = "
+         << lattice_family_moment(r.spacing, horizon_) / continuum << "\n";
+    }
+    os << "    micromodulus calibration: "
+       << (m.micromodulus == Micromodulus::Continuum ? "Continuum"
+           : m.micromodulus == Micromodulus::Lattice ? "Lattice"
+                                                     : "Node Family")
+       << "\n";
+    if (m.breaks()) {
+      os << "    critical stretch s0: " << m.critical_stretch_for(horizon_)
+         << (m.fracture_energy > 0 ? " (from G0 " + format(m.fracture_energy, units::kEnergyPerArea) + ")"
+                                   : " (given)")
+         << "\n";
+    } else {
+      os << "    critical stretch s0: none (bonds never break)\n";
+    }
+  }
+  for (const auto& s : node_sets_) os << "  node set " << s.name << ": " << s.size() << " nodes\n";
+  os << "  stable time step:      " << format(stable_dt_, units::kTime)
+     << " (Silling-Askari, before the safety factor)\n"
+     << "  time step:             " << format(dt_, units::kTime) << " (safety factor "
+     << safety_factor_ << ")\n"
+     << "  steps:                 " << total_steps_ << " to t = "
+     << format(total_steps_ * dt_, units::kTime) << "\n"
+     << "  memory:                " << std::setprecision(4)
+     << (node_bytes() + bond_bytes()) / 1048576.0 << " MiB (" << node_bytes() / std::max(n, 1)
+     << " B per node, " << (bonds_.count() ? bond_bytes() / static_cast<double>(bonds_.count()) : 0)
+     << " B per stored bond)\n"
+     << "  output directory:      " << output_.directory << "\n";
+}
+
+}  // namespace pdimpact

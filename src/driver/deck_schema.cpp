@@ -1,0 +1,131 @@
+#include "pdimpact/driver/deck_schema.hpp"
+
+#include <sstream>
+
+#include "pdimpact/geometry/node_set.hpp"
+#include "pdimpact/geometry/region.hpp"
+#include "pdimpact/material/pmb.hpp"
+#include "pdimpact/solver/boundary_conditions.hpp"
+
+namespace pdimpact {
+namespace {
+
+input::SchemaPtr discretization_schema() {
+  using namespace input;
+  auto s = std::make_shared<Schema>("Lattice spacing and peridynamic horizon.");
+  s->quantity("Grid Spacing", units::kLength, "Lattice spacing dx of Box regions and in plane",
+              "", positive(), true)
+      .length_or_grid_multiple("Horizon",
+                               "Peridynamic horizon delta: a length, or a multiple of the grid "
+                               "spacing ('3.015 dx'); must exceed the largest lattice spacing",
+                               "3.015 dx");
+  return s;
+}
+
+input::SchemaPtr solver_schema() {
+  using namespace input;
+  auto s = std::make_shared<Schema>("Explicit velocity-Verlet time integration.");
+  s->quantity("End Time", units::kTime, "Simulated time to run; give this or Number of Steps", "",
+              positive())
+      .integer("Number of Steps", "Steps to run; 0 runs to End Time", "0", non_negative())
+      .quantity("Time Step", units::kTime,
+                "Fixed time step; by default Safety Factor x the Silling-Askari stable step. A "
+                "value above Safety Factor x stable step is refused unless Force Time Step",
+                "", positive())
+      .real("Safety Factor", "Fraction of the stable time step used", "0.8",
+            above_zero_at_most(1.0))
+      .boolean("Force Time Step", "Accept a Time Step above the stable limit (unsafe)", false);
+  return s;
+}
+
+input::SchemaPtr output_schema() {
+  using namespace input;
+  auto s = std::make_shared<Schema>("What is written, where and how often.");
+  s->text("Directory",
+          "Output directory; empty: '<deck name>_output' in the working directory", "")
+      .integer("Snapshots", "Field snapshots after the initial one, evenly spaced; 0: none", "10",
+               non_negative())
+      .text("Fields", "Snapshot fields: any of displacement, velocity, force, damage",
+            "displacement velocity damage")
+      .integer("History Interval", "Steps between history rows", "10", at_least(1))
+      .quantity("Progress Interval", units::kTime, "Wall-clock time between progress lines",
+                "5 s", positive());
+  return s;
+}
+
+void describe(std::ostream& os, const input::Schema& schema, const std::string& path);
+
+void table(std::ostream& os, const std::vector<input::Parameter>& params) {
+  if (params.empty()) return;
+  os << "| Parameter | Type | Default | Range / choices | Description |\n"
+     << "|---|---|---|---|---|\n";
+  for (const auto& p : params) {
+    std::string range;
+    if (p.kind == input::Kind::Choice) {
+      for (const auto& c : p.choices) range += (range.empty() ? "" : ", ") + c;
+    } else if (p.range.bounded()) {
+      range = p.range.describe(p.kind == input::Kind::Quantity ? p.dimension : units::kDimensionless);
+    }
+    std::string def = p.required ? "**required**" : (p.has_default ? "`" + p.default_value + "`" : "optional");
+    if (p.has_default && p.default_value.empty()) def = "empty";
+    os << "| " << p.name << " | " << p.type_name() << " | " << def << " | " << range << " | "
+       << p.doc << " |\n";
+  }
+  os << "\n";
+}
+
+void describe(std::ostream& os, const input::Schema& schema, const std::string& path) {
+  os << "### `" << (path.empty() ? "(deck root)" : path) << "`\n\n";
+  if (!schema.doc().empty()) os << schema.doc() << "\n\n";
+  table(os, schema.parameters());
+  for (const auto& [option, sub] : schema.variant_options()) {
+    os << "With `" << schema.variant_key()->name << " = " << option << "`: " << sub->doc()
+       << "\n\n";
+    table(os, sub->parameters());
+  }
+  for (const auto& [name, sub] : schema.sublists()) {
+    describe(os, *sub, path.empty() ? name : path + "/" + name);
+  }
+  if (schema.entries_schema()) {
+    describe(os, *schema.entries_schema(), path + "/<" + schema.entries_what() + " name>");
+  }
+}
+
+}  // namespace
+
+input::SchemaPtr deck_schema() {
+  using namespace input;
+  auto list_of = [](const std::string& doc, const std::string& what, SchemaPtr entry) {
+    auto s = std::make_shared<Schema>(doc);
+    s->entries(what, std::move(entry));
+    return s;
+  };
+  auto root = std::make_shared<Schema>(
+      "A pdimpact deck: one Teuchos XML ParameterList. Quantities are strings with units, e.g. "
+      "`<Parameter name=\"Density\" type=\"string\" value=\"98.6 lb/ft^3\"/>`.");
+  root->text("Title", "Free text shown in the summary", "")
+      .sublist("Discretization", discretization_schema())
+      .sublist("Materials", list_of("Materials by name.", "material", material_schema()))
+      .sublist("Regions", list_of("Regions by name; each is one lattice block.", "region",
+                                  region_schema()))
+      .sublist("Node Sets",
+               list_of("Node sets by name, for boundary conditions.", "node set", node_set_schema()))
+      .sublist("Boundary Conditions", list_of("Boundary conditions by name.", "boundary condition",
+                                              boundary_condition_schema()))
+      .sublist("Solver", solver_schema())
+      .sublist("Output", output_schema());
+  return root;
+}
+
+std::string parameter_reference() {
+  std::ostringstream os;
+  os << "# pdimpact deck parameters\n\n"
+     << "Generated by `pdimpact help` from the code's own parameter declarations; do not edit.\n"
+     << "Units: lengths m, cm, mm, um, km, in, ft; masses kg, g, lb; times s, ms, us, ns; forces N,\n"
+     << "kN, lbf; pressures Pa, kPa, MPa, GPa, psi, ksi, Msi; energies J, kJ; combine with `*`,\n"
+     << "`-` (product), `/` and `^` (`in-lbf/in^2`, `lb/ft^3`, `1/s`).\n\n";
+  describe(os, *deck_schema(), "");
+  return os.str();
+}
+
+}  // namespace pdimpact

@@ -1,0 +1,111 @@
+// The time loop with its output: fields, histories, summary, progress.
+#include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "pdimpact/driver/progress.hpp"
+#include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/output/atomic_file.hpp"
+#include "pdimpact/output/field_writer.hpp"
+#include "pdimpact/output/history_writer.hpp"
+
+namespace pdimpact {
+namespace {
+
+std::vector<double> to_host(const VectorField& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
+  return std::vector<double>(h.data(), h.data() + h.span());
+}
+std::vector<double> to_host(const ScalarField& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
+  return std::vector<double>(h.data(), h.data() + h.span());
+}
+
+}  // namespace
+
+RunSummary Simulation::run(std::ostream& log) {
+  const std::string dir = output_.directory;
+  output::FieldWriter fields(dir, nodes_.x, nodes_.volume, nodes_.material, nodes_.region);
+  output::HistoryWriter history(dir + "/history.csv", history_columns());
+  ScalarField damage("pdimpact::damage", nodes_.count);
+
+  auto snapshot = [&] {
+    timers_.time("output", [&] {
+      std::vector<output::FieldData> data;
+      for (const auto& name : output_.fields) {
+        if (name == "displacement") data.push_back({name, 3, to_host(u_)});
+        if (name == "velocity") data.push_back({name, 3, to_host(v_)});
+        if (name == "force") data.push_back({name, 3, to_host(f_)});
+        if (name == "damage") {
+          compute_damage(bond_data(), damage, nodes_.count);
+          data.push_back({name, 1, to_host(damage)});
+        }
+      }
+      fields.write(step_, time_, data);
+    });
+  };
+  auto record = [&] { timers_.time("output", [&] { history.row(history_row()); }); };
+
+  log << "pdimpact run " << file_ << ": " << nodes_.count << " nodes, " << bonds_.count() / 2
+      << " bonds, " << total_steps_ << " steps of " << units::format(dt_, units::kTime)
+      << "; output in " << dir << "/" << std::endl;
+  timers_.reset();
+  Progress progress(log, total_steps_, output_.progress_interval);
+  const long snapshot_every =
+      output_.snapshots > 0 ? std::max(1L, total_steps_ / output_.snapshots) : 0;
+  if (output_.snapshots > 0) snapshot();
+  record();
+  while (step_ < total_steps_) {
+    step();
+    const bool last = step_ == total_steps_;
+    if (step_ % output_.history_interval == 0 || last) record();
+    if (snapshot_every > 0 && (step_ % snapshot_every == 0 || last)) snapshot();
+    progress.update(step_, time_, last);
+  }
+  history.finish();
+
+  RunSummary s;
+  s.steps = step_;
+  s.time = time_;
+  s.wall_seconds = progress.elapsed();
+  s.kinetic_energy = kinetic_energy();
+  s.strain_energy = strain_energy();
+  s.broken_bonds = broken_bonds();
+  compute_damage(bond_data(), damage, nodes_.count);
+  Kokkos::parallel_reduce(
+      "pdimpact::max_damage", NodeRange(0, nodes_.count),
+      KOKKOS_LAMBDA(int i, double& m) { m = damage(i) > m ? damage(i) : m; },
+      Kokkos::Max<double>(s.max_damage));
+
+  std::ostringstream text;
+  text << std::setprecision(10);
+  text << "deck: " << file_ << "\n"
+       << "title: " << title_ << "\n"
+       << "nodes: " << nodes_.count << "\n"
+       << "bonds: " << bonds_.count() / 2 << "\n"
+       << "threads: " << ExecSpace().concurrency() << "\n"
+       << "time_step_s: " << dt_ << "\n"
+       << "steps: " << s.steps << "\n"
+       << "end_time_s: " << s.time << "\n"
+       << "wall_time_s: " << s.wall_seconds << "\n"
+       << "node_steps_per_second: " << (s.wall_seconds > 0 ? nodes_.count * s.steps / s.wall_seconds : 0)
+       << "\n"
+       << "kinetic_energy_J: " << s.kinetic_energy << "\n"
+       << "strain_energy_J: " << s.strain_energy << "\n"
+       << "broken_bonds: " << s.broken_bonds << "\n"
+       << "max_damage: " << s.max_damage << "\n";
+  for (const auto& [phase, seconds] : timers_.seconds()) {
+    std::string key = phase;
+    std::replace(key.begin(), key.end(), ' ', '_');
+    text << "phase_" << key << "_s: " << seconds << "\n";
+  }
+  output::write_text_atomically(dir + "/summary.txt", text.str());
+  log << "done: " << s.steps << " steps in " << std::setprecision(3) << s.wall_seconds
+      << " s wall; broken bonds " << s.broken_bonds << "; summary in " << dir << "/summary.txt"
+      << std::endl;
+  return s;
+}
+
+}  // namespace pdimpact

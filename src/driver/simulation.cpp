@@ -1,0 +1,220 @@
+#include "pdimpact/driver/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "pdimpact/core/error.hpp"
+#include "pdimpact/solver/integrator.hpp"
+
+namespace pdimpact {
+
+namespace {
+
+std::vector<std::string> split_words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+std::string default_output_directory(const std::string& deck_file) {
+  std::string stem = deck_file.substr(deck_file.find_last_of('/') + 1);
+  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+  return stem + "_output";
+}
+
+}  // namespace
+
+Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
+  const input::Section root = deck.root();
+  title_ = root.text("Title");
+
+  const input::Section disc = root.sublist("Discretization");
+  grid_spacing_ = disc.quantity("Grid Spacing", units::kLength);
+  horizon_ = disc.length_or_grid_multiple("Horizon", grid_spacing_);
+
+  const input::Section materials = root.sublist("Materials");
+  std::vector<std::string> material_names = materials.sublist_names();
+  if (material_names.empty()) materials.fail("", "the deck defines no material");
+  for (const auto& name : material_names) materials_.push_back(read_material(materials.sublist(name)));
+
+  const input::Section regions = root.sublist("Regions");
+  if (regions.sublist_names().empty()) regions.fail("", "the deck defines no region");
+  for (const auto& name : regions.sublist_names()) {
+    regions_.push_back(read_region(regions.sublist(name), material_names, grid_spacing_));
+    for (int d = 0; d < 3; ++d) {
+      if (!(horizon_ > regions_.back().spacing[d])) {
+        std::ostringstream os;
+        os << "horizon " << units::format(horizon_, units::kLength)
+           << " must be larger than the lattice spacing "
+           << units::format(regions_.back().spacing[d], units::kLength) << " of region '" << name
+           << "' (axis " << "xyz"[d] << ")";
+        disc.fail("Horizon", os.str());
+      }
+    }
+  }
+  nodes_ = generate_nodes(regions_, file_);
+  bonds_ = build_bond_list(nodes_.x, horizon_);
+  properties_ = assign_properties(nodes_, bonds_, materials_, regions_, horizon_);
+
+  const input::Section sets = root.sublist("Node Sets");
+  const double tolerance = 1e-6 * grid_spacing_;
+  for (const auto& name : sets.sublist_names()) {
+    node_sets_.push_back(select_nodes(name, read_shape(sets.sublist(name)), nodes_, tolerance));
+  }
+  const input::Section bcs = root.sublist("Boundary Conditions");
+  for (const auto& name : bcs.sublist_names()) {
+    conditions_.push_back(read_boundary_condition(bcs.sublist(name), node_sets_));
+  }
+
+  const input::Section out = root.sublist("Output");
+  output_.directory = out.text("Directory");
+  if (output_.directory.empty()) output_.directory = default_output_directory(file_);
+  output_.snapshots = out.integer("Snapshots");
+  output_.fields = split_words(out.text("Fields"));
+  for (const auto& f : output_.fields) {
+    if (f != "displacement" && f != "velocity" && f != "force" && f != "damage") {
+      out.fail("Fields", "unknown field '" + f + "'; valid: displacement, velocity, force, damage");
+    }
+  }
+  output_.history_interval = out.integer("History Interval");
+  output_.progress_interval = out.quantity("Progress Interval", units::kTime);
+
+  const int n = nodes_.count;
+  u_ = VectorField("pdimpact::u", n);
+  v_ = VectorField("pdimpact::v", n);
+  y_ = VectorField("pdimpact::y", n);
+  f_ = VectorField("pdimpact::f", n);
+  Kokkos::deep_copy(y_, nodes_.x);
+
+  const input::Section solver = root.sublist("Solver");
+  safety_factor_ = solver.real("Safety Factor");
+  stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n);
+  if (!std::isfinite(stable_dt_)) {
+    solver.fail("Time Step", "no node has a bond, so there is no stable time step; is the horizon "
+                             "larger than the grid spacing?");
+  }
+  const double limit = safety_factor_ * stable_dt_;
+  dt_ = limit;
+  if (solver.has("Time Step")) {
+    dt_ = solver.quantity("Time Step", units::kTime);
+    if (dt_ > limit && !solver.boolean("Force Time Step")) {
+      std::ostringstream os;
+      os << units::format(dt_, units::kTime) << " exceeds Safety Factor x stable step = "
+         << safety_factor_ << " x " << units::format(stable_dt_, units::kTime) << " = "
+         << units::format(limit, units::kTime)
+         << "; reduce it, remove it to use the limit, or set Force Time Step to true";
+      solver.fail("Time Step", os.str());
+    }
+  }
+  const long steps = solver.integer("Number of Steps");
+  const bool has_end = solver.has("End Time");
+  if ((steps > 0) == has_end) {
+    solver.fail(has_end ? "Number of Steps" : "End Time",
+                "give exactly one of End Time and Number of Steps");
+  }
+  total_steps_ = has_end ? static_cast<long>(std::ceil(solver.quantity("End Time", units::kTime) / dt_ - 1e-9))
+                         : steps;
+
+  for (const auto& bc : conditions_) {
+    if (bc.type == BoundaryCondition::Type::InitialVelocity) {
+      apply_initial_velocity(bc, node_sets_[bc.node_set], nodes_.x, v_);
+    }
+  }
+  apply_constraints(0.0);
+  compute_forces();
+}
+
+BondKernelData Simulation::bond_data() const {
+  return BondKernelData{y_,
+                        nodes_.volume,
+                        properties_.stiffness,
+                        properties_.critical_stretch,
+                        bonds_.offsets,
+                        bonds_.neighbors,
+                        bonds_.inv_length,
+                        bonds_.broken};
+}
+
+void Simulation::compute_forces() {
+  timers_.time("bond forces", [&] { compute_bond_forces(bond_data(), f_, nodes_.count); });
+  timers_.time("boundary conditions", [&] {
+    for (const auto& bc : conditions_) {
+      if (bc.type == BoundaryCondition::Type::BodyForce) {
+        apply_body_force(bc, node_sets_[bc.node_set], f_, time_);
+      }
+    }
+  });
+}
+
+void Simulation::apply_constraints(double time) {
+  timers_.time("boundary conditions", [&] {
+    for (const auto& bc : conditions_) {
+      if (bc.constrains_velocity()) apply_velocity_constraint(bc, node_sets_[bc.node_set], v_, time);
+    }
+  });
+}
+
+void Simulation::step() {
+  const int n = nodes_.count;
+  timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
+  apply_constraints(time_ + 0.5 * dt_);
+  timers_.time("integration", [&] { drift(u_, y_, nodes_.x, v_, dt_, n); });
+  time_ += dt_;
+  ++step_;
+  compute_forces();
+  timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
+  apply_constraints(time_);
+}
+
+double Simulation::kinetic_energy() const {
+  return pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.count);
+}
+
+double Simulation::strain_energy() const { return total_strain_energy(bond_data(), nodes_.count); }
+
+std::array<double, 3> Simulation::linear_momentum() const {
+  return pdimpact::linear_momentum(v_, properties_.density, nodes_.volume, nodes_.count);
+}
+
+std::size_t Simulation::node_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& v : {nodes_.x, u_, v_, y_, f_}) bytes += v.span() * sizeof(double);
+  for (const auto& s : {nodes_.volume, properties_.density, properties_.stiffness,
+                        properties_.critical_stretch}) {
+    bytes += s.span() * sizeof(double);
+  }
+  bytes += (nodes_.material.span() + nodes_.region.span()) * sizeof(int);
+  bytes += bonds_.offsets.span() * sizeof(std::int64_t);
+  return bytes;
+}
+
+std::size_t Simulation::bond_bytes() const {
+  return bonds_.neighbors.span() * sizeof(int) + bonds_.inv_length.span() * sizeof(double) +
+         bonds_.broken.span() * sizeof(std::uint8_t);
+}
+
+std::vector<std::string> Simulation::history_columns() const {
+  std::vector<std::string> c = {"step",           "time_s",          "kinetic_energy_J",
+                                "strain_energy_J", "total_energy_J", "broken_bonds"};
+  for (const auto& bc : conditions_) {
+    if (!bc.constrains_velocity()) continue;
+    for (const char* axis : {"x", "y", "z"}) c.push_back("reaction_" + bc.name + "_" + axis + "_N");
+  }
+  return c;
+}
+
+std::vector<double> Simulation::history_row() const {
+  const double kinetic = kinetic_energy();
+  const double strain = strain_energy();
+  std::vector<double> row = {static_cast<double>(step_), time_, kinetic, strain, kinetic + strain,
+                             static_cast<double>(broken_bonds())};
+  for (const auto& bc : conditions_) {
+    if (!bc.constrains_velocity()) continue;
+    for (double r : reaction_force(node_sets_[bc.node_set], nodes_.volume, f_)) row.push_back(r);
+  }
+  return row;
+}
+
+}  // namespace pdimpact

@@ -1,0 +1,111 @@
+#include "pdimpact/input/deck.hpp"
+
+#include <Teuchos_XMLParameterListCoreHelpers.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "pdimpact/core/error.hpp"
+#include "pdimpact/input/validate.hpp"
+
+namespace pdimpact::input {
+
+std::string Section::path_of(const std::string& name) const {
+  return path_.empty() ? name : path_ + "/" + name;
+}
+
+void Section::fail(const std::string& name, const std::string& message) const {
+  throw InputError(file_, path_of(name), message);
+}
+
+double Section::quantity(const std::string& name, units::Dimension d) const {
+  return vector(name, d, 1).front();
+}
+
+std::vector<double> Section::vector(const std::string& name, units::Dimension d, int n) const {
+  if (!has(name)) fail(name, "missing parameter");
+  try {
+    return units::parse(list_->get<std::string>(name), d, n);
+  } catch (const std::exception& e) {
+    fail(name, e.what());
+  }
+}
+
+std::array<double, 3> Section::vector3(const std::string& name, units::Dimension d) const {
+  const auto v = vector(name, d, 3);
+  return {v[0], v[1], v[2]};
+}
+
+double Section::length_or_grid_multiple(const std::string& name, double grid_spacing) const {
+  double multiple = 0;
+  if (parse_grid_multiple(text(name), multiple)) return multiple * grid_spacing;
+  return quantity(name, units::kLength);
+}
+
+double Section::real(const std::string& name) const {
+  if (list_->isType<int>(name)) return list_->get<int>(name);
+  return list_->get<double>(name);
+}
+
+int Section::integer(const std::string& name) const { return list_->get<int>(name); }
+bool Section::boolean(const std::string& name) const { return list_->get<bool>(name); }
+std::string Section::text(const std::string& name) const {
+  if (!has(name)) fail(name, "missing parameter");
+  return list_->get<std::string>(name);
+}
+
+Section Section::sublist(const std::string& name) const {
+  if (!list_->isSublist(name)) fail(name, "missing sublist");
+  return Section(list_->sublist(name), path_of(name), file_);
+}
+
+std::vector<std::string> Section::sublist_names() const {
+  std::vector<std::string> names;
+  for (auto it = list_->begin(); it != list_->end(); ++it) {
+    if (list_->entry(it).isList()) names.push_back(list_->name(it));
+  }
+  return names;
+}
+
+Deck Deck::load(const std::string& file, const Schema& schema) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "", "cannot open the deck file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file, schema);
+}
+
+Deck Deck::parse(const std::string& xml, const std::string& name, const Schema& schema) {
+  Teuchos::RCP<Teuchos::ParameterList> list;
+  try {
+    list = Teuchos::getParametersFromXmlString(xml);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    // Teuchos prefixes its messages with a source location; keep what a user can act on.
+    if (auto pos = what.find("\n\n"); pos != std::string::npos) what = what.substr(pos + 2);
+    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    throw InputError(name, "", "malformed XML deck: " + what);
+  }
+  return validated(list, name, schema);
+}
+
+Deck Deck::validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::string& file,
+                     const Schema& schema) {
+  const auto issues = validate(*list, schema);
+  if (!issues.empty()) {
+    std::string message;
+    for (const auto& issue : issues) {
+      message += (message.empty() ? "" : "\n") + file + ": " + issue.path + ": " + issue.message;
+    }
+    if (issues.size() > 1) message += "\n" + std::to_string(issues.size()) + " problems in the deck";
+    throw InputError(message);
+  }
+  return Deck(list, file);
+}
+
+std::string Deck::to_xml() const {
+  std::ostringstream os;
+  Teuchos::writeParameterListToXmlOStream(*list_, os);
+  return os.str();
+}
+
+}  // namespace pdimpact::input

@@ -1,0 +1,69 @@
+// pdimpact command line: run, check, help.
+#include <Kokkos_Core.hpp>
+#include <Teuchos_GlobalMPISession.hpp>
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+#include "pdimpact/core/error.hpp"
+#include "pdimpact/driver/deck_schema.hpp"
+#include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/input/deck.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: pdimpact <command> [deck.xml]\n"
+    "  run   deck.xml   run the simulation the deck describes\n"
+    "  check deck.xml   validate the deck; print it fully defaulted and the derived values\n"
+    "  help             print the reference of every deck parameter (Markdown)\n"
+    "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
+
+int run_command(const std::string& command, const std::string& deck_file) {
+  const auto deck = pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema());
+  pdimpact::Simulation simulation(deck);
+  if (command == "check") {
+    std::cout << "Deck " << deck_file << " is valid. Fully defaulted deck:\n"
+              << deck.to_xml() << "\n";
+    simulation.print_check(std::cout);
+    return 0;
+  }
+  simulation.run(std::cout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  Teuchos::GlobalMPISession mpi(&argc, &argv, nullptr);
+  if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  if (command == "help") {
+    std::cout << pdimpact::parameter_reference();
+    return 0;
+  }
+  if (command != "run" && command != "check") {
+    std::cerr << "pdimpact: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  }
+  if (argc < 3) {
+    std::cerr << "pdimpact " << command << ": missing deck file\n" << kUsage;
+    return 2;
+  }
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  try {
+    return run_command(command, argv[2]);
+  } catch (const pdimpact::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const pdimpact::RunError& e) {
+    std::cerr << "run failed: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 4;
+  }
+}

@@ -1,0 +1,139 @@
+#include "pdimpact/output/field_writer.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "pdimpact/core/error.hpp"
+#include "pdimpact/output/atomic_file.hpp"
+
+namespace pdimpact::output {
+namespace {
+
+/// One HDF5 file open for writing; closes on scope exit, and close() reports failure.
+class H5File {
+ public:
+  explicit H5File(const std::string& path) : path_(path) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, once
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw RunError("cannot create HDF5 file " + path);
+  }
+  ~H5File() {
+    if (id_ >= 0) H5Fclose(id_);
+  }
+  H5File(const H5File&) = delete;
+  H5File& operator=(const H5File&) = delete;
+
+  void dataset(const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols) {
+    const hsize_t dims[2] = {rows, cols};
+    const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+    const hid_t set = H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
+                                 H5P_DEFAULT);
+    const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    if (set >= 0) H5Dclose(set);
+    H5Sclose(space);
+    if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
+  }
+
+  void attribute(const std::string& name, double value) {
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attr =
+        H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+    const herr_t status = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+    if (attr >= 0) H5Aclose(attr);
+    H5Sclose(space);
+    if (status < 0) throw RunError("cannot write attribute " + name + " to " + path_);
+  }
+
+  void close() {
+    const herr_t status = H5Fclose(id_);
+    id_ = -1;
+    if (status < 0) throw RunError("cannot close HDF5 file " + path_);
+  }
+
+ private:
+  std::string path_;
+  hid_t id_ = -1;
+};
+
+
+}  // namespace
+
+FieldWriter::FieldWriter(std::string directory, const VectorField& x, const ScalarField& volume,
+                         const IndexField& material, const IndexField& region)
+    : directory_(std::move(directory)), node_count_(static_cast<int>(x.extent(0))) {
+  make_directory(directory_);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), volume);
+  auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), material);
+  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), region);
+  write_atomically(directory_ + "/mesh.h5", [&](const std::string& path) {
+    H5File file(path);
+    const hsize_t n = node_count_;
+    file.dataset("coordinates", H5T_NATIVE_DOUBLE, hx.data(), n, 3);
+    file.dataset("volume", H5T_NATIVE_DOUBLE, hv.data(), n, 1);
+    file.dataset("material", H5T_NATIVE_INT, hm.data(), n, 1);
+    file.dataset("region", H5T_NATIVE_INT, hr.data(), n, 1);
+    file.close();
+  });
+}
+
+void FieldWriter::write(long step, double time, const std::vector<FieldData>& fields) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
+  const std::string path = directory_ + "/" + name;
+  Entry entry{step, time, name, {}};
+  write_atomically(path, [&](const std::string& temporary) {
+    H5File file(temporary);
+    file.attribute("time", time);
+    file.attribute("step", static_cast<double>(step));
+    for (const auto& f : fields) {
+      if (f.values.size() != static_cast<std::size_t>(node_count_) * f.components) {
+        throw RunError("field " + f.name + " has the wrong size");
+      }
+      file.dataset(f.name, H5T_NATIVE_DOUBLE, f.values.data(), node_count_, f.components);
+      entry.fields.emplace_back(f.name, f.components);
+    }
+    file.close();
+  });
+  snapshots_.push_back(entry);
+  write_xdmf();
+}
+
+void FieldWriter::write_xdmf() const {
+  std::ostringstream x;
+  x.precision(17);
+  const int n = node_count_;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"pdimpact\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& s : snapshots_) {
+    x << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << s.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+      << "\" NodesPerElement=\"1\"/>\n"
+      << "    <Geometry GeometryType=\"XYZ\">\n"
+      << "     <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
+      << "Format=\"HDF\">mesh.h5:/coordinates</DataItem>\n    </Geometry>\n";
+    for (const auto& [field, components] : s.fields) {
+      x << "    <Attribute Name=\"" << field << "\" AttributeType=\""
+        << (components == 3 ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
+        << "     <DataItem Dimensions=\"" << n << (components > 1 ? " " + std::to_string(components) : "")
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << field
+        << "</DataItem>\n    </Attribute>\n";
+    }
+    for (const auto& [field, type] :
+         std::vector<std::pair<std::string, std::string>>{{"volume", "Float\" Precision=\"8"},
+                                                          {"material", "Int"},
+                                                          {"region", "Int"}}) {
+      x << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+        << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"" << type
+        << "\" Format=\"HDF\">mesh.h5:/" << field << "</DataItem>\n    </Attribute>\n";
+    }
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  write_text_atomically(directory_ + "/fields.xdmf", x.str());
+}
+
+}  // namespace pdimpact::output

@@ -1,0 +1,175 @@
+#include "pdimpact/solver/boundary_conditions.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace pdimpact {
+
+input::SchemaPtr boundary_condition_schema() {
+  using namespace input;
+  const std::string components_doc =
+      "Constrained components: any of x, y, z separated by spaces";
+  auto fixed = std::make_shared<Schema>("Holds the chosen displacement components at zero.");
+  fixed->text("Components", components_doc, "x y z");
+  auto velocity = std::make_shared<Schema>("Prescribes velocity components.");
+  velocity->text("Components", components_doc, "x y z")
+      .vector("Velocity", units::kVelocity, 3, "Prescribed velocity", "", true)
+      .choice("Profile",
+              "Ramp: rises linearly over Ramp Time, then holds. Half Sine: v sin(pi t/Duration) "
+              "for t < Duration, then zero",
+              {"Ramp", "Half Sine"}, "Ramp")
+      .quantity("Ramp Time", units::kTime, "Rise time of the Ramp profile", "0 s", non_negative())
+      .quantity("Duration", units::kTime, "Length of the Half Sine pulse", "", positive());
+  auto initial = std::make_shared<Schema>(
+      "Initial velocity field v = Velocity + Velocity Gradient (x - Origin).");
+  initial->vector("Velocity", units::kVelocity, 3, "Uniform part", "0 0 0 m/s")
+      .vector("Velocity Gradient", units::kStrainRate, 9,
+              "dv_i/dx_j row by row (xx xy xz yx ... zz); a skew part is a rigid rotation",
+              "0 0 0 0 0 0 0 0 0 1/s")
+      .vector("Origin", units::kLength, 3, "Point where the field equals Velocity", "0 0 0 m");
+  auto body = std::make_shared<Schema>("Body force density on the set's nodes.");
+  body->vector("Force Density", units::kForceDensity, 3, "Force per unit volume", "", true)
+      .quantity("Ramp Time", units::kTime, "Linear rise time", "0 s", non_negative());
+  auto bc = std::make_shared<Schema>("A boundary condition on a node set.");
+  bc->text("Node Set", "Name of the node set (a sublist of Node Sets)", "", true)
+      .variant("Type", "Kind of condition",
+               {{"Fixed", fixed},
+                {"Prescribed Velocity", velocity},
+                {"Initial Velocity", initial},
+                {"Body Force", body}},
+               "Fixed");
+  return bc;
+}
+
+BoundaryCondition read_boundary_condition(const input::Section& s,
+                                          const std::vector<NodeSet>& node_sets) {
+  BoundaryCondition bc;
+  bc.name = s.path().substr(s.path().rfind('/') + 1);
+  const std::string set = s.text("Node Set");
+  bc.node_set = -1;
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < node_sets.size(); ++k) {
+    names.push_back(node_sets[k].name);
+    if (node_sets[k].name == set) bc.node_set = static_cast<int>(k);
+  }
+  if (bc.node_set < 0) {
+    const auto near = input::near_names(set, names);
+    std::string valid;
+    for (const auto& n : names) valid += (valid.empty() ? "'" : ", '") + n + "'";
+    s.fail("Node Set", "no node set named '" + set + "'" +
+                           (near.empty() ? "" : "; did you mean '" + near.front() + "'?") +
+                           " Defined: " + (valid.empty() ? "none" : valid));
+  }
+  const std::string type = s.text("Type");
+  if (type == "Fixed" || type == "Prescribed Velocity") {
+    bc.components = {false, false, false};
+    std::istringstream in(s.text("Components"));
+    std::string c;
+    while (in >> c) {
+      if (c != "x" && c != "y" && c != "z") {
+        s.fail("Components", "'" + c + "' is not a component; expected any of x, y, z");
+      }
+      bc.components[c[0] - 'x'] = true;
+    }
+    if (!bc.components[0] && !bc.components[1] && !bc.components[2]) {
+      s.fail("Components", "names no component; expected any of x, y, z");
+    }
+  }
+  if (type == "Fixed") {
+    bc.type = BoundaryCondition::Type::Fixed;
+  } else if (type == "Prescribed Velocity") {
+    bc.type = BoundaryCondition::Type::PrescribedVelocity;
+    bc.value = s.vector3("Velocity", units::kVelocity);
+    bc.profile = s.text("Profile") == "Ramp" ? BoundaryCondition::Profile::Ramp
+                                             : BoundaryCondition::Profile::HalfSine;
+    bc.ramp_time = s.quantity("Ramp Time", units::kTime);
+    if (bc.profile == BoundaryCondition::Profile::HalfSine) {
+      if (!s.has("Duration")) s.fail("Duration", "required by Profile 'Half Sine'");
+      bc.duration = s.quantity("Duration", units::kTime);
+    } else if (s.has("Duration")) {
+      s.fail("Duration", "only used by Profile 'Half Sine'");
+    }
+  } else if (type == "Initial Velocity") {
+    bc.type = BoundaryCondition::Type::InitialVelocity;
+    bc.value = s.vector3("Velocity", units::kVelocity);
+    const auto g = s.vector("Velocity Gradient", units::kStrainRate, 9);
+    for (int k = 0; k < 9; ++k) bc.gradient[k] = g[k];
+    bc.origin = s.vector3("Origin", units::kLength);
+  } else {
+    bc.type = BoundaryCondition::Type::BodyForce;
+    bc.value = s.vector3("Force Density", units::kForceDensity);
+    bc.ramp_time = s.quantity("Ramp Time", units::kTime);
+  }
+  if (node_sets[bc.node_set].size() == 0) {
+    s.fail("Node Set", "node set '" + set + "' holds no nodes; check its shape against the regions");
+  }
+  return bc;
+}
+
+double BoundaryCondition::factor(double time) const {
+  if (profile == Profile::HalfSine) {
+    return time < duration ? std::sin(3.14159265358979323846 * time / duration) : 0.0;
+  }
+  return ramp_time > 0 && time < ramp_time ? time / ramp_time : 1.0;
+}
+
+void apply_velocity_constraint(const BoundaryCondition& bc, const NodeSet& set,
+                               const VectorField& v, double time) {
+  const double f = bc.type == BoundaryCondition::Type::Fixed ? 0.0 : bc.factor(time);
+  const double v0 = bc.value[0] * f, v1 = bc.value[1] * f, v2 = bc.value[2] * f;
+  const bool c0 = bc.components[0], c1 = bc.components[1], c2 = bc.components[2];
+  const auto nodes = set.nodes;
+  Kokkos::parallel_for(
+      "pdimpact::velocity_constraint", NodeRange(0, set.size()), KOKKOS_LAMBDA(int k) {
+        const int i = nodes(k);
+        if (c0) v(i, 0) = v0;
+        if (c1) v(i, 1) = v1;
+        if (c2) v(i, 2) = v2;
+      });
+}
+
+void apply_body_force(const BoundaryCondition& bc, const NodeSet& set, const VectorField& force,
+                      double time) {
+  const double f = bc.factor(time);
+  const double b0 = bc.value[0] * f, b1 = bc.value[1] * f, b2 = bc.value[2] * f;
+  const auto nodes = set.nodes;
+  Kokkos::parallel_for(
+      "pdimpact::body_force", NodeRange(0, set.size()), KOKKOS_LAMBDA(int k) {
+        const int i = nodes(k);
+        force(i, 0) += b0;
+        force(i, 1) += b1;
+        force(i, 2) += b2;
+      });
+}
+
+void apply_initial_velocity(const BoundaryCondition& bc, const NodeSet& set, const VectorField& x,
+                            const VectorField& v) {
+  const auto g = bc.gradient;
+  const auto o = bc.origin;
+  const auto v0 = bc.value;
+  const auto nodes = set.nodes;
+  Kokkos::parallel_for(
+      "pdimpact::initial_velocity", NodeRange(0, set.size()), KOKKOS_LAMBDA(int k) {
+        const int i = nodes(k);
+        const double r[3] = {x(i, 0) - o[0], x(i, 1) - o[1], x(i, 2) - o[2]};
+        for (int a = 0; a < 3; ++a) {
+          v(i, a) = v0[a] + g[3 * a] * r[0] + g[3 * a + 1] * r[1] + g[3 * a + 2] * r[2];
+        }
+      });
+}
+
+std::array<double, 3> reaction_force(const NodeSet& set, const ScalarField& volume,
+                                     const VectorField& force) {
+  std::array<double, 3> r{};
+  const auto nodes = set.nodes;
+  for (int d = 0; d < 3; ++d) {
+    double sum = 0;
+    Kokkos::parallel_reduce(
+        "pdimpact::reaction_force", NodeRange(0, set.size()),
+        KOKKOS_LAMBDA(int k, double& s) { s -= volume(nodes(k)) * force(nodes(k), d); }, sum);
+    r[d] = sum;
+  }
+  return r;
+}
+
+}  // namespace pdimpact

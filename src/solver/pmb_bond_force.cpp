@@ -1,0 +1,111 @@
+#include "pdimpact/solver/pmb_bond_force.hpp"
+
+#include <limits>
+
+namespace pdimpact {
+namespace {
+
+/// Functor form (kokkos-kernels style) so the hot loop is one readable struct.
+struct BondForceKernel {
+  BondKernelData m_data;
+  VectorField m_force;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const auto& d = m_data;
+    const double yi0 = d.y(i, 0), yi1 = d.y(i, 1), yi2 = d.y(i, 2);
+    const double ki = d.stiffness(i), si = d.critical_stretch(i);
+    double f0 = 0, f1 = 0, f2 = 0;
+    const auto end = d.offsets(i + 1);
+    for (auto b = d.offsets(i); b < end; ++b) {
+      const int j = d.neighbors(b);
+      const double e0 = d.y(j, 0) - yi0, e1 = d.y(j, 1) - yi1, e2 = d.y(j, 2) - yi2;
+      const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
+      const double stretch = r * d.inv_length(b) - 1.0;
+      // Branch-free so the compiler can vectorise: a broken bond stays broken.
+      const bool alive = !d.broken(b) && !(stretch > bond_critical_stretch(si, d.critical_stretch(j)));
+      d.broken(b) = !alive;
+      const double scale =
+          alive && r > 0 ? bond_stiffness(ki, d.stiffness(j)) * stretch * d.volume(j) / r : 0.0;
+      f0 += scale * e0;
+      f1 += scale * e1;
+      f2 += scale * e2;
+    }
+    m_force(i, 0) = f0;
+    m_force(i, 1) = f1;
+    m_force(i, 2) = f2;
+  }
+};
+
+}  // namespace
+
+void compute_bond_forces(const BondKernelData& data, const VectorField& force, int count) {
+  Kokkos::parallel_for("pdimpact::bond_forces", NodeRange(0, count), BondForceKernel{data, force});
+}
+
+void compute_strain_energy_density(const BondKernelData& d, const ScalarField& energy, int count) {
+  Kokkos::parallel_for(
+      "pdimpact::strain_energy_density", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        double w = 0;
+        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
+          if (d.broken(b)) continue;
+          const int j = d.neighbors(b);
+          const double e0 = d.y(j, 0) - d.y(i, 0), e1 = d.y(j, 1) - d.y(i, 1),
+                       e2 = d.y(j, 2) - d.y(i, 2);
+          const double length = 1.0 / d.inv_length(b);
+          const double stretch = sqrt_(e0 * e0 + e1 * e1 + e2 * e2) * d.inv_length(b) - 1.0;
+          w += bond_energy(bond_stiffness(d.stiffness(i), d.stiffness(j)), stretch, length) *
+               d.volume(j);
+        }
+        energy(i) = 0.5 * w;
+      });
+}
+
+double total_strain_energy(const BondKernelData& d, int count) {
+  ScalarField energy("pdimpact::strain_energy_density", count);
+  compute_strain_energy_density(d, energy, count);
+  double total = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::total_strain_energy", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i, double& sum) { sum += energy(i) * d.volume(i); }, total);
+  return total;
+}
+
+void compute_damage(const BondKernelData& d, const ScalarField& damage, int count) {
+  Kokkos::parallel_for(
+      "pdimpact::damage", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        const auto begin = d.offsets(i), end = d.offsets(i + 1);
+        int broken = 0;
+        for (auto b = begin; b < end; ++b) broken += d.broken(b);
+        damage(i) = end > begin ? static_cast<double>(broken) / static_cast<double>(end - begin) : 0.0;
+      });
+}
+
+std::int64_t broken_bond_count(const BondKernelData& d) {
+  std::int64_t count = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::broken_bonds", Kokkos::RangePolicy<ExecSpace>(0, d.neighbors.extent(0)),
+      KOKKOS_LAMBDA(std::int64_t b, std::int64_t& sum) { sum += d.broken(b); }, count);
+  return count / 2;  // each bond is stored at both ends
+}
+
+double stable_time_step(const BondKernelData& d, const ScalarField& density, int count) {
+  double dt = std::numeric_limits<double>::infinity();
+  Kokkos::parallel_reduce(
+      "pdimpact::stable_time_step", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i, double& m) {
+        double sum = 0;
+        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
+          if (d.broken(b)) continue;
+          const int j = d.neighbors(b);
+          sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
+        }
+        if (sum > 0) {
+          const double dt_i = sqrt_(2.0 * density(i) / sum);
+          m = dt_i < m ? dt_i : m;
+        }
+      },
+      Kokkos::Min<double>(dt));
+  return dt;
+}
+
+}  // namespace pdimpact
