@@ -13,15 +13,18 @@
 namespace {
 
 const char* kUsage =
-    "usage: pdimpact <command> [deck.xml]\n"
+    "usage: pdimpact <command> [deck.xml] [--output DIR]\n"
     "  run   deck.xml   run the simulation the deck describes\n"
     "  check deck.xml   validate the deck; print it fully defaulted and the derived values\n"
     "  help             print the reference of every deck parameter (Markdown)\n"
+    "  --output DIR     write output to DIR instead of the deck's Output/Directory\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
-int run_command(const std::string& command, const std::string& deck_file) {
+int run_command(const std::string& command, const std::string& deck_file,
+                const std::string& output_directory) {
   const auto deck = pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema());
   pdimpact::Simulation simulation(deck);
+  if (!output_directory.empty()) simulation.set_output_directory(output_directory);
   if (command == "check") {
     std::cout << "Deck " << deck_file << " is valid. Fully defaulted deck:\n"
               << deck.to_xml() << "\n";
@@ -53,9 +56,18 @@ int main(int argc, char* argv[]) {
     std::cerr << "pdimpact " << command << ": missing deck file\n" << kUsage;
     return 2;
   }
+  std::string output_directory;
+  for (int a = 3; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
+      output_directory = argv[++a];
+    } else if (std::strncmp(argv[a], "--kokkos", 8) != 0) {
+      std::cerr << "pdimpact " << command << ": unknown option '" << argv[a] << "'\n" << kUsage;
+      return 2;
+    }
+  }
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {
-    return run_command(command, argv[2]);
+    return run_command(command, argv[2], output_directory);
   } catch (const pdimpact::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -1,1 +1,36 @@
+find_package(GTest REQUIRED)
 
+add_executable(pdimpact_unit_tests
+  unit/test_main.cpp
+  unit/test_neighbor_search.cpp
+  unit/test_pmb_patch.cpp
+  unit/test_conservation.cpp
+  unit/test_wave_speed.cpp
+  unit/test_fracture_energy.cpp
+  unit/test_deck_errors.cpp
+)
+target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
+target_compile_options(pdimpact_unit_tests PRIVATE -Wall -Wextra)
+include(GoogleTest)
+gtest_discover_tests(pdimpact_unit_tests
+  PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads")
+
+# CLI-level regression tests. Post-processing uses the system Python, which has h5py and numpy.
+set(PDIMPACT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and matplotlib")
+set(regression ${CMAKE_CURRENT_SOURCE_DIR}/regression)
+add_test(NAME cli_bad_decks
+  COMMAND ${regression}/check_bad_decks.sh $<TARGET_FILE:pdimpact> ${regression}/bad_decks)
+add_test(NAME cli_output_reads_back
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_output.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/output_check 4)
+add_test(NAME cli_threads_1_vs_2
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)
+add_test(NAME cli_default_deck_checks
+  COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
+add_test(NAME parameter_reference_is_current
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pdimpact>
+          -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/parameters.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/compare_help.cmake)
+set_tests_properties(cli_bad_decks cli_output_reads_back cli_default_deck_checks
+  PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads")

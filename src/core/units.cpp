@@ -211,9 +211,9 @@ double parse_scalar(const std::string& text, const Dimension& expected) {
   return parse(text, expected, 1).front();
 }
 
-std::string format(double si_value, const Dimension& d) {
+std::string format(double value_si, const Dimension& d) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6g", si_value);
+  std::snprintf(buffer, sizeof buffer, "%.6g", value_si);
   const std::string unit = si_unit(d);
   return unit.empty() ? std::string(buffer) : std::string(buffer) + " " + unit;
 }

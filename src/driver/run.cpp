@@ -27,6 +27,7 @@ std::vector<double> to_host(const ScalarField& v) {
 
 RunSummary Simulation::run(std::ostream& log) {
   const std::string dir = output_.directory;
+  output::remove_previous_output(dir);
   output::FieldWriter fields(dir, nodes_.x, nodes_.volume, nodes_.material, nodes_.region);
   output::HistoryWriter history(dir + "/history.csv", history_columns());
   ScalarField damage("pdimpact::damage", nodes_.count);
@@ -53,15 +54,25 @@ RunSummary Simulation::run(std::ostream& log) {
       << "; output in " << dir << "/" << std::endl;
   timers_.reset();
   Progress progress(log, total_steps_, output_.progress_interval);
-  const long snapshot_every =
-      output_.snapshots > 0 ? std::max(1L, total_steps_ / output_.snapshots) : 0;
+  // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
+  // With more snapshots than steps, one per step.
+  long snapshots_due = 0;
+  auto due_step = [&](long k) {
+    return std::llround(static_cast<double>(k) * total_steps_ / output_.snapshots);
+  };
   if (output_.snapshots > 0) snapshot();
   record();
   while (step_ < total_steps_) {
     step();
     const bool last = step_ == total_steps_;
     if (step_ % output_.history_interval == 0 || last) record();
-    if (snapshot_every > 0 && (step_ % snapshot_every == 0 || last)) snapshot();
+    if (output_.snapshots > 0 && snapshots_due < output_.snapshots &&
+        step_ >= due_step(snapshots_due + 1)) {
+      while (snapshots_due < output_.snapshots && step_ >= due_step(snapshots_due + 1)) {
+        ++snapshots_due;
+      }
+      snapshot();
+    }
     progress.update(step_, time_, last);
   }
   history.finish();

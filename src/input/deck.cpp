@@ -79,10 +79,10 @@ Deck Deck::parse(const std::string& xml, const std::string& name, const Schema& 
   try {
     list = Teuchos::getParametersFromXmlString(xml);
   } catch (const std::exception& e) {
+    // Teuchos wraps the parser's message in its own throw diagnostics; keep the parser's line.
     std::string what = e.what();
-    // Teuchos prefixes its messages with a source location; keep what a user can act on.
-    if (auto pos = what.find("\n\n"); pos != std::string::npos) what = what.substr(pos + 2);
-    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    if (auto pos = what.find("XML parse error"); pos != std::string::npos) what = what.substr(pos);
+    if (auto end = what.find('\n'); end != std::string::npos) what = what.substr(0, end);
     throw InputError(name, "", "malformed XML deck: " + what);
   }
   return validated(list, name, schema);

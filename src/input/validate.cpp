@@ -170,7 +170,7 @@ std::vector<Issue> validate(Teuchos::ParameterList& list, const Schema& base,
       if (!known) {
         const auto near = near_names(name, valid_names);
         issues.push_back({where, "unknown sublist" +
-                                     (near.empty() ? "" : "; did you mean '" + near.front() + "'?") +
+                                     (near.empty() ? "." : "; did you mean '" + near.front() + "'?") +
                                      (valid_names.empty() ? " This list takes no sublists."
                                                           : " Valid here: " + join(valid_names))});
       }
@@ -183,7 +183,7 @@ std::vector<Issue> validate(Teuchos::ParameterList& list, const Schema& base,
     if (!spec) {
       const auto near = near_names(name, valid_names);
       std::string message = "unknown parameter";
-      if (!near.empty()) message += "; did you mean '" + near.front() + "'?";
+      message += near.empty() ? "." : "; did you mean '" + near.front() + "'?";
       message += valid_names.empty() ? " This list takes no parameters."
                                      : " Valid here: " + join(valid_names);
       if (base.entries_schema()) {

@@ -40,4 +40,16 @@ void make_directory(const std::string& path) {
   if (ec) throw RunError("cannot create output directory " + path + ": " + ec.message());
 }
 
+void remove_previous_output(const std::string& directory) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = name.rfind("snapshot_", 0) == 0 || name == "mesh.h5" ||
+                      name == "fields.xdmf" || name == "history.csv" || name == "summary.txt" ||
+                      (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0);
+    if (ours && entry.is_regular_file()) std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 }  // namespace pdimpact::output

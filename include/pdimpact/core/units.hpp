@@ -56,6 +56,6 @@ std::vector<double> parse(const std::string& text, const Dimension& expected, in
 double parse_scalar(const std::string& text, const Dimension& expected);
 
 /// Formats an SI value with its unit, e.g. "1.234e+08 Pa".
-std::string format(double si_value, const Dimension& d);
+std::string format(double value_si, const Dimension& d);
 
 }  // namespace pdimpact::units

@@ -46,6 +46,7 @@ class Simulation {
   void print_check(std::ostream& os) const;
   /// Runs to the end, writing fields, histories and the summary; progress goes to `log`.
   RunSummary run(std::ostream& log);
+  void set_output_directory(const std::string& directory) { output_.directory = directory; }
 
   // Stepping, for tests and benchmarks. The constructor leaves the state at t = 0 with forces
   // evaluated.

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Must show 8: a shipped deck runs end to end through the CLI, and its output reads back:
+mesh.h5 and every snapshot hold the expected datasets and shapes, fields.xdmf references only
+datasets that exist with the dimensions it states, history.csv and summary.txt are complete, and
+no partial file is left.
+
+usage: check_output.py <pdimpact> <deck> <output directory> <expected snapshots>
+"""
+import csv
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import h5py
+
+
+def main():
+    exe, deck, out, snapshots = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+    env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
+    subprocess.run([exe, "run", deck, "--output", out], env=env, check=True, timeout=600)
+
+    files = os.listdir(out)
+    assert not [f for f in files if f.endswith(".partial")], files
+    with h5py.File(os.path.join(out, "mesh.h5")) as mesh:
+        n = mesh["coordinates"].shape[0]
+        assert mesh["coordinates"].shape == (n, 3)
+        for name in ("volume", "material", "region"):
+            assert mesh[name].shape == (n,), name
+    snaps = sorted(f for f in files if f.startswith("snapshot_") and f.endswith(".h5"))
+    assert len(snaps) == snapshots + 1, f"{len(snaps)} snapshots, expected {snapshots + 1}"
+    times = []
+    for s in snaps:
+        with h5py.File(os.path.join(out, s)) as f:
+            assert f["displacement"].shape == (n, 3) and f["velocity"].shape == (n, 3)
+            assert f["damage"].shape == (n,)
+            assert 0 <= f["damage"][...].min() and f["damage"][...].max() <= 1
+            times.append(float(f.attrs["time"]))
+    assert times == sorted(times) and times[0] == 0.0
+
+    grids = ET.parse(os.path.join(out, "fields.xdmf")).getroot().findall(".//Grid[@GridType='Uniform']")
+    assert len(grids) == len(snaps)
+    items = 0
+    for g in grids:
+        for item in g.iter("DataItem"):
+            path, dataset = item.text.strip().split(":")
+            dims = tuple(int(d) for d in item.attrib["Dimensions"].split())
+            with h5py.File(os.path.join(out, path)) as f:
+                assert f[dataset].shape == dims, (path, dataset, f[dataset].shape, dims)
+            items += 1
+
+    with open(os.path.join(out, "history.csv")) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) >= 2 and "kinetic_energy_J" in rows[0] and "broken_bonds" in rows[0]
+    summary = dict(line.split(": ", 1) for line in open(os.path.join(out, "summary.txt")).read().splitlines())
+    assert int(summary["nodes"]) == n and int(summary["steps"]) == int(float(rows[-1]["step"]))
+    print(f"{n} nodes, {len(snaps)} snapshots, {items} XDMF data items verified, "
+          f"{len(rows)} history rows")
+    print("1 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,49 @@
+#pragma once
+// Small decks for tests, written as XML text so that tests go through the same validation and
+// setup as a user's deck.
+#include <string>
+
+#include "pdimpact/driver/deck_schema.hpp"
+#include "pdimpact/input/deck.hpp"
+
+namespace pdimpact::test {
+
+inline std::string param(const std::string& name, const std::string& value,
+                         const std::string& type = "string") {
+  return "<Parameter name=\"" + name + "\" type=\"" + type + "\" value=\"" + value + "\"/>\n";
+}
+
+inline std::string list(const std::string& name, const std::string& body) {
+  return "<ParameterList name=\"" + name + "\">\n" + body + "</ParameterList>\n";
+}
+
+struct CubeDeck {
+  int nodes_per_side = 12;
+  std::string spacing = "1 mm";
+  std::string horizon = "3.015 dx";
+  std::string micromodulus = "Node Family";
+  std::string breakage = "";          // e.g. param("Fracture Energy", "8 J/m^2")
+  std::string node_sets = "";         // body of the Node Sets list
+  std::string conditions = "";        // body of the Boundary Conditions list
+  std::string solver = param("Number of Steps", "10", "int");
+  std::string output = param("Snapshots", "0", "int");
+
+  std::string xml() const {
+    const std::string side = std::to_string(nodes_per_side) + " " + std::to_string(nodes_per_side) +
+                             " " + std::to_string(nodes_per_side) + " mm";
+    return list("pdimpact",
+                list("Discretization", param("Grid Spacing", spacing) + param("Horizon", horizon)) +
+                    list("Materials",
+                         list("solid", param("Model", "PMB") + param("Density", "2440 kg/m^3") +
+                                           param("Bulk Modulus", "48 GPa") +
+                                           param("Micromodulus", micromodulus) + breakage)) +
+                    list("Regions", list("cube", param("Material", "solid") +
+                                                     param("Lower Corner", "0 0 0 mm") +
+                                                     param("Upper Corner", side))) +
+                    list("Node Sets", node_sets) + list("Boundary Conditions", conditions) +
+                    list("Solver", solver) + list("Output", output));
+  }
+  input::Deck deck() const { return input::Deck::parse(xml(), "test.xml", *deck_schema()); }
+};
+
+}  // namespace pdimpact::test
