@@ -1,1 +1,3 @@
-
+add_executable(pdimpact_bench_pmb_cube pmb_cube_benchmark.cpp)
+target_link_libraries(pdimpact_bench_pmb_cube PRIVATE pdimpact_core)
+target_compile_options(pdimpact_bench_pmb_cube PRIVATE -Wall -Wextra)

@@ -26,7 +26,8 @@ target_include_directories(pdimpact_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS}
 target_link_libraries(pdimpact_core PUBLIC ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES}
   OpenMP::OpenMP_CXX MPI::MPI_CXX MPI::MPI_C ${HDF5_C_LIBRARIES})
 target_compile_definitions(pdimpact_core PUBLIC ${HDF5_C_DEFINITIONS})
-target_compile_options(pdimpact_core PRIVATE -Wall -Wextra)
+# No errno from sqrt: lets the bond loops vectorise; pdimpact never reads errno.
+target_compile_options(pdimpact_core PRIVATE -Wall -Wextra -fno-math-errno)
 if(PDIMPACT_NATIVE)
   target_compile_options(pdimpact_core PUBLIC -march=native)
 endif()

@@ -11,21 +11,33 @@ struct BondForceKernel {
   VectorField m_force;
 
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const auto& d = m_data;
-    const double yi0 = d.y(i, 0), yi1 = d.y(i, 1), yi2 = d.y(i, 2);
-    const double ki = d.stiffness(i), si = d.critical_stretch(i);
+    // Raw restrict pointers: the flag store must not be taken to alias the double arrays, or
+    // the bond loop cannot vectorise.
+    const double* __restrict y = m_data.y.data();
+    const double* __restrict volume = m_data.volume.data();
+    const double* __restrict stiffness = m_data.stiffness.data();
+    const double* __restrict critical = m_data.critical_stretch.data();
+    const int* __restrict neighbors = m_data.neighbors.data();
+    const double* __restrict inv_length = m_data.inv_length.data();
+    std::uint8_t* __restrict broken = m_data.broken.data();
+
+    const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
+    const double ki = stiffness[i], si = critical[i];
     double f0 = 0, f1 = 0, f2 = 0;
-    const auto end = d.offsets(i + 1);
-    for (auto b = d.offsets(i); b < end; ++b) {
-      const int j = d.neighbors(b);
-      const double e0 = d.y(j, 0) - yi0, e1 = d.y(j, 1) - yi1, e2 = d.y(j, 2) - yi2;
+    const std::int64_t begin = m_data.offsets(i), end = m_data.offsets(i + 1);
+    // A SIMD reduction reassociates the sums, in an order fixed by the bond list alone, so
+    // results still do not depend on the thread count.
+    PDIMPACT_SIMD_SUM3(f0, f1, f2)
+    for (std::int64_t b = begin; b < end; ++b) {
+      const int j = neighbors[b];
+      const double e0 = y[3 * j] - yi0, e1 = y[3 * j + 1] - yi1, e2 = y[3 * j + 2] - yi2;
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
-      const double stretch = r * d.inv_length(b) - 1.0;
-      // Branch-free so the compiler can vectorise: a broken bond stays broken.
-      const bool alive = !d.broken(b) && !(stretch > bond_critical_stretch(si, d.critical_stretch(j)));
-      d.broken(b) = !alive;
-      const double scale =
-          alive && r > 0 ? bond_stiffness(ki, d.stiffness(j)) * stretch * d.volume(j) / r : 0.0;
+      const double stretch = r * inv_length[b] - 1.0;
+      // Branch-free; a broken bond stays broken.
+      const bool alive = (broken[b] == 0) &
+                         (stretch <= bond_critical_stretch(si, critical[j])) & (r > 0);
+      broken[b] = !alive;
+      const double scale = alive ? bond_stiffness(ki, stiffness[j]) * stretch * volume[j] / r : 0.0;
       f0 += scale * e0;
       f1 += scale * e1;
       f2 += scale * e2;
