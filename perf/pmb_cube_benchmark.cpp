@@ -29,22 +29,21 @@ std::string list(const std::string& name, const std::string& body) {
 
 std::string cube_deck(int side, long steps) {
   const std::string s = std::to_string(side);
-  return list(
-      "pdimpact",
-      list("Discretization", param("Grid Spacing", "1 mm") + param("Horizon", "3.015 dx")) +
-          list("Materials", list("solid", param("Density", "2440 kg/m^3") +
-                                              param("Bulk Modulus", "48 GPa") +
-                                              param("Fracture Energy", "8 J/m^2"))) +
-          list("Regions", list("cube", param("Material", "solid") +
-                                           param("Lower Corner", "0 0 0 mm") +
-                                           param("Upper Corner", s + " " + s + " " + s + " mm"))) +
-          list("Node Sets", list("all", param("Shape", "All"))) +
-          // A small expansion keeps every bond loaded, well below the critical stretch.
-          list("Boundary Conditions",
-               list("expand", param("Type", "Initial Velocity") + param("Node Set", "all") +
-                                  param("Velocity Gradient", "2 0 0 0 2 0 0 0 2 1/s"))) +
-          list("Solver", param("Number of Steps", std::to_string(steps), "int")) +
-          list("Output", param("Snapshots", "0", "int")));
+  return list("pdimpact",
+              list("Discretization", param("Grid Spacing", "1 mm") + param("Horizon", "3.015 dx")) +
+                  list("Materials", list("solid", param("Density", "2440 kg/m^3") +
+                                                      param("Bulk Modulus", "48 GPa") +
+                                                      param("Fracture Energy", "8 J/m^2"))) +
+                  list("Regions",
+                       list("cube", param("Material", "solid") + param("Lower Corner", "0 0 0 mm") +
+                                        param("Upper Corner", s + " " + s + " " + s + " mm"))) +
+                  list("Node Sets", list("all", param("Shape", "All"))) +
+                  // A small expansion keeps every bond loaded, well below the critical stretch.
+                  list("Boundary Conditions",
+                       list("expand", param("Type", "Initial Velocity") + param("Node Set", "all") +
+                                          param("Velocity Gradient", "2 0 0 0 2 0 0 0 2 1/s"))) +
+                  list("Solver", param("Number of Steps", std::to_string(steps), "int")) +
+                  list("Output", param("Snapshots", "0", "int")));
 }
 
 double peak_rss_bytes() {
@@ -65,8 +64,8 @@ int main(int argc, char* argv[]) {
   const long steps = argc > 2 ? std::atol(argv[2]) : 50;
   Kokkos::ScopeGuard kokkos(argc, argv);
   {
-    const auto deck = pdimpact::input::Deck::parse(cube_deck(side, steps), "benchmark",
-                                                   *pdimpact::deck_schema());
+    const auto deck =
+        pdimpact::input::Deck::parse(cube_deck(side, steps), "benchmark", *pdimpact::deck_schema());
     Kokkos::Timer setup;
     pdimpact::Simulation sim(deck);
     const double setup_seconds = setup.seconds();

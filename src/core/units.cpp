@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kInch = 0.0254;
 constexpr double kFoot = 0.3048;
-constexpr double kPound = 0.45359237;        // mass, kg
+constexpr double kPound = 0.45359237;            // mass, kg
 constexpr double kPoundForce = 4.4482216152605;  // N
 constexpr double kPsi = kPoundForce / (kInch * kInch);
 constexpr double kPi = 3.14159265358979323846;
@@ -99,9 +99,8 @@ Quantity parse_unit(const std::string& unit) {
     }
     auto it = unit_table().find(atom);
     if (it == unit_table().end()) {
-      throw std::invalid_argument("unknown unit '" + atom + "' in '" + unit +
-                                  "'; known units: " + known_units() +
-                                  " (combine with * / - and ^, e.g. in-lbf/in^2)");
+      throw std::invalid_argument("unknown unit '" + atom + "' in '" + unit + "'; known units: " +
+                                  known_units() + " (combine with * / - and ^, e.g. in-lbf/in^2)");
     }
     result.value *= std::pow(it->second.value, sign * power);
     result.dimension = combined(result.dimension, scaled(it->second.dimension, sign * power));
@@ -115,12 +114,11 @@ Quantity parse_unit(const std::string& unit) {
 std::string si_unit(const Dimension& d) {
   if (d == kDimensionless) return "";
   static const std::map<std::tuple<int, int, int>, std::string> named = {
-      {{1, 0, 0}, "m"},       {{0, 1, 0}, "kg"},         {{0, 0, 1}, "s"},
-      {{1, 0, -1}, "m/s"},    {{1, 0, -2}, "m/s^2"},     {{-3, 1, 0}, "kg/m^3"},
-      {{-1, 1, -2}, "Pa"},    {{1, 1, -2}, "N"},         {{2, 1, -2}, "J"},
-      {{0, 1, -2}, "J/m^2"},  {{-2, 1, -2}, "N/m^3"},    {{0, 0, -1}, "1/s"},
-      {{-5, 1, -2}, "N/m^6"}, {{-3, 0, 0}, "1/m^3"},     {{3, 0, 0}, "m^3"},
-      {{2, 0, 0}, "m^2"},     {{-6, 1, -2}, "N/m^7"},    {{2, 1, -1}, "kg m^2/s"}};
+      {{1, 0, 0}, "m"},       {{0, 1, 0}, "kg"},       {{0, 0, 1}, "s"},       {{1, 0, -1}, "m/s"},
+      {{1, 0, -2}, "m/s^2"},  {{-3, 1, 0}, "kg/m^3"},  {{-1, 1, -2}, "Pa"},    {{1, 1, -2}, "N"},
+      {{2, 1, -2}, "J"},      {{0, 1, -2}, "J/m^2"},   {{-2, 1, -2}, "N/m^3"}, {{0, 0, -1}, "1/s"},
+      {{-5, 1, -2}, "N/m^6"}, {{-3, 0, 0}, "1/m^3"},   {{3, 0, 0}, "m^3"},     {{2, 0, 0}, "m^2"},
+      {{-6, 1, -2}, "N/m^7"}, {{2, 1, -1}, "kg m^2/s"}};
   auto it = named.find({d.length, d.mass, d.time});
   if (it != named.end()) return it->second;
   std::ostringstream os;
@@ -130,12 +128,18 @@ std::string si_unit(const Dimension& d) {
 
 std::string describe(const Dimension& d) {
   static const std::map<std::tuple<int, int, int>, std::string> names = {
-      {{0, 0, 0}, "dimensionless number"}, {{1, 0, 0}, "length"},
-      {{0, 1, 0}, "mass"},                 {{0, 0, 1}, "time"},
-      {{1, 0, -1}, "velocity"},            {{1, 0, -2}, "acceleration"},
-      {{-3, 1, 0}, "density"},             {{-1, 1, -2}, "pressure (stress, modulus)"},
-      {{1, 1, -2}, "force"},               {{2, 1, -2}, "energy"},
-      {{0, 1, -2}, "energy per area"},     {{-2, 1, -2}, "force per volume"},
+      {{0, 0, 0}, "dimensionless number"},
+      {{1, 0, 0}, "length"},
+      {{0, 1, 0}, "mass"},
+      {{0, 0, 1}, "time"},
+      {{1, 0, -1}, "velocity"},
+      {{1, 0, -2}, "acceleration"},
+      {{-3, 1, 0}, "density"},
+      {{-1, 1, -2}, "pressure (stress, modulus)"},
+      {{1, 1, -2}, "force"},
+      {{2, 1, -2}, "energy"},
+      {{0, 1, -2}, "energy per area"},
+      {{-2, 1, -2}, "force per volume"},
       {{0, 0, -1}, "rate"}};
   auto it = names.find({d.length, d.mass, d.time});
   std::string name = it != names.end() ? it->second : "quantity";
@@ -180,9 +184,9 @@ std::vector<double> parse(const std::string& text, const Dimension& expected, in
     }
     unit = token;
   }
-  const std::string what = count == 1 ? "a " + describe(expected)
-                                      : std::to_string(count) + " numbers and one unit for a " +
-                                            describe(expected);
+  const std::string what =
+      count == 1 ? "a " + describe(expected)
+                 : std::to_string(count) + " numbers and one unit for a " + describe(expected);
   if (static_cast<int>(values.size()) != count) {
     throw std::invalid_argument("expected " + what + ", e.g. " + examples(expected) +
                                 (count > 1 ? " (" + std::to_string(count) + " components)" : "") +

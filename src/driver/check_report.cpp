@@ -63,8 +63,9 @@ void Simulation::print_check(std::ostream& os) const {
        << "\n";
     if (m.breaks()) {
       os << "    critical stretch s0: " << m.critical_stretch_for(horizon_)
-         << (m.fracture_energy > 0 ? " (from G0 " + format(m.fracture_energy, units::kEnergyPerArea) + ")"
-                                   : " (given)")
+         << (m.fracture_energy > 0
+                 ? " (from G0 " + format(m.fracture_energy, units::kEnergyPerArea) + ")"
+                 : " (given)")
          << "\n";
     } else {
       os << "    critical stretch s0: none (bonds never break)\n";
@@ -75,8 +76,8 @@ void Simulation::print_check(std::ostream& os) const {
      << " (Silling-Askari, before the safety factor)\n"
      << "  time step:             " << format(dt_, units::kTime) << " (safety factor "
      << safety_factor_ << ")\n"
-     << "  steps:                 " << total_steps_ << " to t = "
-     << format(total_steps_ * dt_, units::kTime) << "\n"
+     << "  steps:                 " << total_steps_
+     << " to t = " << format(total_steps_ * dt_, units::kTime) << "\n"
      << "  memory:                " << std::setprecision(4)
      << (node_bytes() + bond_bytes()) / 1048576.0 << " MiB (" << node_bytes() / std::max(n, 1)
      << " B per node, " << (bonds_.count() ? bond_bytes() / static_cast<double>(bonds_.count()) : 0)

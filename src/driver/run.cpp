@@ -101,8 +101,8 @@ RunSummary Simulation::run(std::ostream& log) {
        << "steps: " << s.steps << "\n"
        << "end_time_s: " << s.time << "\n"
        << "wall_time_s: " << s.wall_seconds << "\n"
-       << "node_steps_per_second: " << (s.wall_seconds > 0 ? nodes_.count * s.steps / s.wall_seconds : 0)
-       << "\n"
+       << "node_steps_per_second: "
+       << (s.wall_seconds > 0 ? nodes_.count * s.steps / s.wall_seconds : 0) << "\n"
        << "kinetic_energy_J: " << s.kinetic_energy << "\n"
        << "strain_energy_J: " << s.strain_energy << "\n"
        << "broken_bonds: " << s.broken_bonds << "\n"

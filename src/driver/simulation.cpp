@@ -37,7 +37,8 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   const input::Section materials = root.sublist("Materials");
   std::vector<std::string> material_names = materials.sublist_names();
   if (material_names.empty()) materials.fail("", "the deck defines no material");
-  for (const auto& name : material_names) materials_.push_back(read_material(materials.sublist(name)));
+  for (const auto& name : material_names)
+    materials_.push_back(read_material(materials.sublist(name)));
 
   const input::Section regions = root.sublist("Regions");
   if (regions.sublist_names().empty()) regions.fail("", "the deck defines no region");
@@ -49,7 +50,8 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
         os << "horizon " << units::format(horizon_, units::kLength)
            << " must be larger than the lattice spacing "
            << units::format(regions_.back().spacing[d], units::kLength) << " of region '" << name
-           << "' (axis " << "xyz"[d] << ")";
+           << "' (axis "
+           << "xyz"[d] << ")";
         disc.fail("Horizon", os.str());
       }
     }
@@ -92,8 +94,9 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   safety_factor_ = solver.real("Safety Factor");
   stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n);
   if (!std::isfinite(stable_dt_)) {
-    solver.fail("Time Step", "no node has a bond, so there is no stable time step; is the horizon "
-                             "larger than the grid spacing?");
+    solver.fail("Time Step",
+                "no node has a bond, so there is no stable time step; is the horizon "
+                "larger than the grid spacing?");
   }
   const double limit = safety_factor_ * stable_dt_;
   dt_ = limit;
@@ -101,9 +104,9 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
     dt_ = solver.quantity("Time Step", units::kTime);
     if (dt_ > limit && !solver.boolean("Force Time Step")) {
       std::ostringstream os;
-      os << units::format(dt_, units::kTime) << " exceeds Safety Factor x stable step = "
-         << safety_factor_ << " x " << units::format(stable_dt_, units::kTime) << " = "
-         << units::format(limit, units::kTime)
+      os << units::format(dt_, units::kTime)
+         << " exceeds Safety Factor x stable step = " << safety_factor_ << " x "
+         << units::format(stable_dt_, units::kTime) << " = " << units::format(limit, units::kTime)
          << "; reduce it, remove it to use the limit, or set Force Time Step to true";
       solver.fail("Time Step", os.str());
     }
@@ -114,8 +117,9 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
     solver.fail(has_end ? "Number of Steps" : "End Time",
                 "give exactly one of End Time and Number of Steps");
   }
-  total_steps_ = has_end ? static_cast<long>(std::ceil(solver.quantity("End Time", units::kTime) / dt_ - 1e-9))
-                         : steps;
+  total_steps_ =
+      has_end ? static_cast<long>(std::ceil(solver.quantity("End Time", units::kTime) / dt_ - 1e-9))
+              : steps;
 
   for (const auto& bc : conditions_) {
     if (bc.type == BoundaryCondition::Type::InitialVelocity) {
@@ -151,7 +155,8 @@ void Simulation::compute_forces() {
 void Simulation::apply_constraints(double time) {
   timers_.time("boundary conditions", [&] {
     for (const auto& bc : conditions_) {
-      if (bc.constrains_velocity()) apply_velocity_constraint(bc, node_sets_[bc.node_set], v_, time);
+      if (bc.constrains_velocity())
+        apply_velocity_constraint(bc, node_sets_[bc.node_set], v_, time);
     }
   });
 }
@@ -172,7 +177,9 @@ double Simulation::kinetic_energy() const {
   return pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.count);
 }
 
-double Simulation::strain_energy() const { return total_strain_energy(bond_data(), nodes_.count); }
+double Simulation::strain_energy() const {
+  return total_strain_energy(bond_data(), nodes_.count);
+}
 
 std::array<double, 3> Simulation::linear_momentum() const {
   return pdimpact::linear_momentum(v_, properties_.density, nodes_.volume, nodes_.count);
@@ -181,8 +188,8 @@ std::array<double, 3> Simulation::linear_momentum() const {
 std::size_t Simulation::node_bytes() const {
   std::size_t bytes = 0;
   for (const auto& v : {nodes_.x, u_, v_, y_, f_}) bytes += v.span() * sizeof(double);
-  for (const auto& s : {nodes_.volume, properties_.density, properties_.stiffness,
-                        properties_.critical_stretch}) {
+  for (const auto& s :
+       {nodes_.volume, properties_.density, properties_.stiffness, properties_.critical_stretch}) {
     bytes += s.span() * sizeof(double);
   }
   bytes += (nodes_.material.span() + nodes_.region.span()) * sizeof(int);
@@ -196,8 +203,8 @@ std::size_t Simulation::bond_bytes() const {
 }
 
 std::vector<std::string> Simulation::history_columns() const {
-  std::vector<std::string> c = {"step",           "time_s",          "kinetic_energy_J",
-                                "strain_energy_J", "total_energy_J", "broken_bonds"};
+  std::vector<std::string> c = {
+      "step", "time_s", "kinetic_energy_J", "strain_energy_J", "total_energy_J", "broken_bonds"};
   for (const auto& bc : conditions_) {
     if (!bc.constrains_velocity()) continue;
     for (const char* axis : {"x", "y", "z"}) c.push_back("reaction_" + bc.name + "_" + axis + "_N");
@@ -208,8 +215,9 @@ std::vector<std::string> Simulation::history_columns() const {
 std::vector<double> Simulation::history_row() const {
   const double kinetic = kinetic_energy();
   const double strain = strain_energy();
-  std::vector<double> row = {static_cast<double>(step_), time_, kinetic, strain, kinetic + strain,
-                             static_cast<double>(broken_bonds())};
+  std::vector<double> row = {
+      static_cast<double>(step_),         time_, kinetic, strain, kinetic + strain,
+      static_cast<double>(broken_bonds())};
   for (const auto& bc : conditions_) {
     if (!bc.constrains_velocity()) continue;
     for (double r : reaction_force(node_sets_[bc.node_set], nodes_.volume, f_)) row.push_back(r);

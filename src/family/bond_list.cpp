@@ -152,8 +152,10 @@ BondList build_bond_list(const VectorField& x, double horizon) {
   std::int64_t total = 0;
   Kokkos::deep_copy(total, Kokkos::subview(offsets, n));
 
-  bonds.neighbors = IndexField(Kokkos::view_alloc("pdimpact::bond_neighbors", Kokkos::WithoutInitializing), total);
-  bonds.inv_length = ScalarField(Kokkos::view_alloc("pdimpact::bond_inv_length", Kokkos::WithoutInitializing), total);
+  bonds.neighbors = IndexField(
+      Kokkos::view_alloc("pdimpact::bond_neighbors", Kokkos::WithoutInitializing), total);
+  bonds.inv_length = ScalarField(
+      Kokkos::view_alloc("pdimpact::bond_inv_length", Kokkos::WithoutInitializing), total);
   bonds.broken = FlagField("pdimpact::bond_broken", total);
   auto neighbors = bonds.neighbors;
   auto inv_length = bonds.inv_length;

@@ -20,11 +20,11 @@ input::SchemaPtr region_schema() {
   plate->vector("Center", kLength, 3, "Centre of the plate", "0 0 0 m")
       .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
                 positive(), true)
-      .quantity("Width", kLength, "Extent along y; a whole number of grid spacings", "",
-                positive(), true)
+      .quantity("Width", kLength, "Extent along y; a whole number of grid spacings", "", positive(),
+                true)
       .quantity("Thickness", kLength, "Extent along z", "", positive(), true)
-      .integer("Layers", "Node layers through the thickness; 0 takes thickness / grid spacing",
-               "0", non_negative());
+      .integer("Layers", "Node layers through the thickness; 0 takes thickness / grid spacing", "0",
+               non_negative());
   auto region = std::make_shared<Schema>("One block of nodes of one material.");
   region->text("Material", "Name of the material (a sublist of Materials)", "", true)
       .variant("Shape", "Lattice generator", {{"Box", box}, {"Plate", plate}}, "Box");
@@ -73,7 +73,8 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
       extent[d] = upper[d] - lower[d];
       if (!(extent[d] > 0)) s.fail("Upper Corner", "must exceed Lower Corner in x, y and z");
     }
-    for (int d = 0; d < 3; ++d) r.counts[d] = whole_count(s, "Upper Corner", extent[d], grid_spacing);
+    for (int d = 0; d < 3; ++d)
+      r.counts[d] = whole_count(s, "Upper Corner", extent[d], grid_spacing);
   } else {
     const auto center = s.vector3("Center", units::kLength);
     extent = {s.quantity("Length", units::kLength), s.quantity("Width", units::kLength),
@@ -82,8 +83,9 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
     r.counts[0] = whole_count(s, "Length", extent[0], grid_spacing);
     r.counts[1] = whole_count(s, "Width", extent[1], grid_spacing);
     const int layers = s.integer("Layers");
-    r.counts[2] = layers > 0 ? layers
-                             : static_cast<int>(std::max(1LL, std::llround(extent[2] / grid_spacing)));
+    r.counts[2] = layers > 0
+                      ? layers
+                      : static_cast<int>(std::max(1LL, std::llround(extent[2] / grid_spacing)));
   }
   r.lower = lower;
   for (int d = 0; d < 3; ++d) r.spacing[d] = extent[d] / r.counts[d];
@@ -96,8 +98,9 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
       bool overlap = true;
       for (int d = 0; d < 3; ++d) {
         const double lo = std::max(regions[a].lower[d], regions[b].lower[d]);
-        const double hi = std::min(regions[a].lower[d] + regions[a].counts[d] * regions[a].spacing[d],
-                                   regions[b].lower[d] + regions[b].counts[d] * regions[b].spacing[d]);
+        const double hi =
+            std::min(regions[a].lower[d] + regions[a].counts[d] * regions[a].spacing[d],
+                     regions[b].lower[d] + regions[b].counts[d] * regions[b].spacing[d]);
         overlap = overlap && hi > lo + 1e-12;
       }
       if (overlap) {

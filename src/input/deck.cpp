@@ -46,8 +46,12 @@ double Section::real(const std::string& name) const {
   return list_->get<double>(name);
 }
 
-int Section::integer(const std::string& name) const { return list_->get<int>(name); }
-bool Section::boolean(const std::string& name) const { return list_->get<bool>(name); }
+int Section::integer(const std::string& name) const {
+  return list_->get<int>(name);
+}
+bool Section::boolean(const std::string& name) const {
+  return list_->get<bool>(name);
+}
 std::string Section::text(const std::string& name) const {
   if (!has(name)) fail(name, "missing parameter");
   return list_->get<std::string>(name);
@@ -96,7 +100,8 @@ Deck Deck::validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::strin
     for (const auto& issue : issues) {
       message += (message.empty() ? "" : "\n") + file + ": " + issue.path + ": " + issue.message;
     }
-    if (issues.size() > 1) message += "\n" + std::to_string(issues.size()) + " problems in the deck";
+    if (issues.size() > 1)
+      message += "\n" + std::to_string(issues.size()) + " problems in the deck";
     throw InputError(message);
   }
   return Deck(list, file);

@@ -13,7 +13,9 @@ bool Range::contains(double v) const {
   return true;
 }
 
-bool Range::bounded() const { return std::isfinite(min) || std::isfinite(max); }
+bool Range::bounded() const {
+  return std::isfinite(min) || std::isfinite(max);
+}
 
 std::string Range::describe(const units::Dimension& d) const {
   auto fmt = [&](double v) { return units::format(v, d); };
@@ -28,18 +30,27 @@ std::string Range::describe(const units::Dimension& d) const {
   return os.str();
 }
 
-Range positive() { return Range{0.0, std::numeric_limits<double>::infinity(), true, false}; }
-Range non_negative() { return Range{0.0, std::numeric_limits<double>::infinity(), false, false}; }
+Range positive() {
+  return Range{0.0, std::numeric_limits<double>::infinity(), true, false};
+}
+Range non_negative() {
+  return Range{0.0, std::numeric_limits<double>::infinity(), false, false};
+}
 Range at_least(double min) {
   return Range{min, std::numeric_limits<double>::infinity(), false, false};
 }
-Range between(double min, double max) { return Range{min, max, false, false}; }
-Range above_zero_at_most(double max) { return Range{0.0, max, true, false}; }
+Range between(double min, double max) {
+  return Range{min, max, false, false};
+}
+Range above_zero_at_most(double max) {
+  return Range{0.0, max, true, false};
+}
 
 std::string Parameter::type_name() const {
   switch (kind) {
     case Kind::Quantity:
-      return grid_multiple ? "string: length, or '<number> dx'" : "string: " + units::describe(dimension);
+      return grid_multiple ? "string: length, or '<number> dx'"
+                           : "string: " + units::describe(dimension);
     case Kind::Vector:
       return "string: " + std::to_string(components) + " x " + units::describe(dimension);
     case Kind::Real:

@@ -169,10 +169,11 @@ std::vector<Issue> validate(Teuchos::ParameterList& list, const Schema& base,
       }
       if (!known) {
         const auto near = near_names(name, valid_names);
-        issues.push_back({where, "unknown sublist" +
-                                     (near.empty() ? "." : "; did you mean '" + near.front() + "'?") +
-                                     (valid_names.empty() ? " This list takes no sublists."
-                                                          : " Valid here: " + join(valid_names))});
+        issues.push_back(
+            {where, "unknown sublist" +
+                        (near.empty() ? "." : "; did you mean '" + near.front() + "'?") +
+                        (valid_names.empty() ? " This list takes no sublists."
+                                             : " Valid here: " + join(valid_names))});
       }
       continue;
     }

@@ -17,7 +17,9 @@ double PmbMaterial::critical_stretch_for(double horizon) const {
   return critical_stretch;
 }
 
-bool PmbMaterial::breaks() const { return fracture_energy > 0 || std::isfinite(critical_stretch); }
+bool PmbMaterial::breaks() const {
+  return fracture_energy > 0 || std::isfinite(critical_stretch);
+}
 
 input::SchemaPtr material_schema() {
   using namespace input;
@@ -49,7 +51,8 @@ PmbMaterial read_material(const input::Section& s) {
   if (s.has("Fracture Energy") && s.has("Critical Stretch")) {
     s.fail("Critical Stretch", "give either Fracture Energy or Critical Stretch, not both");
   }
-  if (s.has("Fracture Energy")) m.fracture_energy = s.quantity("Fracture Energy", units::kEnergyPerArea);
+  if (s.has("Fracture Energy"))
+    m.fracture_energy = s.quantity("Fracture Energy", units::kEnergyPerArea);
   if (s.has("Critical Stretch")) m.critical_stretch = s.real("Critical Stretch");
   const std::string mode = s.text("Micromodulus");
   m.micromodulus = mode == "Continuum" ? Micromodulus::Continuum

@@ -43,7 +43,8 @@ NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
   Kokkos::parallel_for(
       "pdimpact::family_moment", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
         double sum = 0;
-        for (auto b = offsets(i); b < offsets(i + 1); ++b) sum += volume(neighbors(b)) / inv_length(b);
+        for (auto b = offsets(i); b < offsets(i + 1); ++b)
+          sum += volume(neighbors(b)) / inv_length(b);
         moment(i) = sum;
       });
 
@@ -62,7 +63,8 @@ NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
     const PmbMaterial& m = materials[h_material(i)];
     double factor = 1.0;
     if (m.micromodulus == Micromodulus::Lattice) factor = lattice_factor[h_region(i)];
-    if (m.micromodulus == Micromodulus::NodeFamily && h_moment(i) > 0) factor = continuum / h_moment(i);
+    if (m.micromodulus == Micromodulus::NodeFamily && h_moment(i) > 0)
+      factor = continuum / h_moment(i);
     density(i) = m.density;
     stiffness(i) = m.continuum_micromodulus(horizon) * factor;
     stretch(i) = m.critical_stretch_for(horizon);

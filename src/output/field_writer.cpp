@@ -28,8 +28,8 @@ class H5File {
   void dataset(const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols) {
     const hsize_t dims[2] = {rows, cols};
     const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-    const hid_t set = H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
-                                 H5P_DEFAULT);
+    const hid_t set =
+        H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
     if (set >= 0) H5Dclose(set);
     H5Sclose(space);
@@ -56,7 +56,6 @@ class H5File {
   std::string path_;
   hid_t id_ = -1;
 };
-
 
 }  // namespace
 
@@ -118,14 +117,13 @@ void FieldWriter::write_xdmf() const {
     for (const auto& [field, components] : s.fields) {
       x << "    <Attribute Name=\"" << field << "\" AttributeType=\""
         << (components == 3 ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
-        << "     <DataItem Dimensions=\"" << n << (components > 1 ? " " + std::to_string(components) : "")
+        << "     <DataItem Dimensions=\"" << n
+        << (components > 1 ? " " + std::to_string(components) : "")
         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << field
         << "</DataItem>\n    </Attribute>\n";
     }
-    for (const auto& [field, type] :
-         std::vector<std::pair<std::string, std::string>>{{"volume", "Float\" Precision=\"8"},
-                                                          {"material", "Int"},
-                                                          {"region", "Int"}}) {
+    for (const auto& [field, type] : std::vector<std::pair<std::string, std::string>>{
+             {"volume", "Float\" Precision=\"8"}, {"material", "Int"}, {"region", "Int"}}) {
       x << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
         << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"" << type
         << "\" Format=\"HDF\">mesh.h5:/" << field << "</DataItem>\n    </Attribute>\n";

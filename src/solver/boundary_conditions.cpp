@@ -7,8 +7,7 @@ namespace pdimpact {
 
 input::SchemaPtr boundary_condition_schema() {
   using namespace input;
-  const std::string components_doc =
-      "Constrained components: any of x, y, z separated by spaces";
+  const std::string components_doc = "Constrained components: any of x, y, z separated by spaces";
   auto fixed = std::make_shared<Schema>("Holds the chosen displacement components at zero.");
   fixed->text("Components", components_doc, "x y z");
   auto velocity = std::make_shared<Schema>("Prescribes velocity components.");
@@ -101,7 +100,8 @@ BoundaryCondition read_boundary_condition(const input::Section& s,
     bc.ramp_time = s.quantity("Ramp Time", units::kTime);
   }
   if (node_sets[bc.node_set].size() == 0) {
-    s.fail("Node Set", "node set '" + set + "' holds no nodes; check its shape against the regions");
+    s.fail("Node Set",
+           "node set '" + set + "' holds no nodes; check its shape against the regions");
   }
   return bc;
 }

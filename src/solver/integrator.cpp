@@ -4,8 +4,8 @@
 
 namespace pdimpact {
 
-void half_kick(const VectorField& v, const VectorField& force, const ScalarField& density,
-               double h, int count) {
+void half_kick(const VectorField& v, const VectorField& force, const ScalarField& density, double h,
+               int count) {
   Kokkos::parallel_for(
       "pdimpact::half_kick", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
         const double s = h / density(i);

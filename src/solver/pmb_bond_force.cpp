@@ -34,8 +34,8 @@ struct BondForceKernel {
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
       const double stretch = r * inv_length[b] - 1.0;
       // Branch-free; a broken bond stays broken.
-      const bool alive = (broken[b] == 0) &
-                         (stretch <= bond_critical_stretch(si, critical[j])) & (r > 0);
+      const bool alive =
+          (broken[b] == 0) & (stretch <= bond_critical_stretch(si, critical[j])) & (r > 0);
       broken[b] = !alive;
       const double scale = alive ? bond_stiffness(ki, stiffness[j]) * stretch * volume[j] / r : 0.0;
       f0 += scale * e0;
@@ -88,7 +88,8 @@ void compute_damage(const BondKernelData& d, const ScalarField& damage, int coun
         const auto begin = d.offsets(i), end = d.offsets(i + 1);
         int broken = 0;
         for (auto b = begin; b < end; ++b) broken += d.broken(b);
-        damage(i) = end > begin ? static_cast<double>(broken) / static_cast<double>(end - begin) : 0.0;
+        damage(i) =
+            end > begin ? static_cast<double>(broken) / static_cast<double>(end - begin) : 0.0;
       });
 }
 
@@ -96,7 +97,7 @@ std::int64_t broken_bond_count(const BondKernelData& d) {
   std::int64_t count = 0;
   Kokkos::parallel_reduce(
       "pdimpact::broken_bonds", Kokkos::RangePolicy<ExecSpace>(0, d.neighbors.extent(0)),
-      KOKKOS_LAMBDA(std::int64_t b, std::int64_t& sum) { sum += d.broken(b); }, count);
+      KOKKOS_LAMBDA(std::int64_t b, std::int64_t & sum) { sum += d.broken(b); }, count);
   return count / 2;  // each bond is stored at both ends
 }
 

@@ -22,9 +22,9 @@ struct CubeDeck {
   std::string spacing = "1 mm";
   std::string horizon = "3.015 dx";
   std::string micromodulus = "Node Family";
-  std::string breakage = "";          // e.g. param("Fracture Energy", "8 J/m^2")
-  std::string node_sets = "";         // body of the Node Sets list
-  std::string conditions = "";        // body of the Boundary Conditions list
+  std::string breakage = "";    // e.g. param("Fracture Energy", "8 J/m^2")
+  std::string node_sets = "";   // body of the Node Sets list
+  std::string conditions = "";  // body of the Boundary Conditions list
   std::string solver = param("Number of Steps", "10", "int");
   std::string output = param("Snapshots", "0", "int");
 

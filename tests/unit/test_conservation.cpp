@@ -20,10 +20,10 @@ namespace {
 using test::param;
 
 struct EnergyRecord {
-  double drift = 0;            // |trend over the run| / E0
-  double max_deviation = 0;    // max |E - E0| / E0
+  double drift = 0;          // |trend over the run| / E0
+  double max_deviation = 0;  // max |E - E0| / E0
   double max_strain_energy = 0;
-  double momentum_error = 0;   // max component |p - p0| / sum m|v|
+  double momentum_error = 0;  // max component |p - p0| / sum m|v|
   std::int64_t broken = 0;
 };
 
@@ -32,13 +32,13 @@ EnergyRecord run_free_cube(const std::string& safety_factor) {
   deck.nodes_per_side = 12;
   deck.node_sets = test::list("all", param("Shape", "All"));
   // Expansion 400/s, shear 10/s, rotation 300 rad/s about z, and a translation.
-  deck.conditions = test::list(
-      "kick", param("Type", "Initial Velocity") + param("Node Set", "all") +
-                  param("Velocity", "3 -1 2 m/s") +
-                  param("Velocity Gradient", "400 -300 10  300 400 0  10 0 400 1/s") +
-                  param("Origin", "6 6 6 mm"));
-  deck.solver = param("Number of Steps", "1000", "int") +
-                param("Safety Factor", safety_factor, "double");
+  deck.conditions =
+      test::list("kick", param("Type", "Initial Velocity") + param("Node Set", "all") +
+                             param("Velocity", "3 -1 2 m/s") +
+                             param("Velocity Gradient", "400 -300 10  300 400 0  10 0 400 1/s") +
+                             param("Origin", "6 6 6 mm"));
+  deck.solver =
+      param("Number of Steps", "1000", "int") + param("Safety Factor", safety_factor, "double");
   Simulation sim(deck.deck());
 
   const auto p0 = sim.linear_momentum();
@@ -46,7 +46,8 @@ EnergyRecord run_free_cube(const std::string& safety_factor) {
   {
     auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.velocity());
     for (int i = 0; i < sim.nodes().count; ++i) {
-      mass_speed += 2440 * 1e-9 * std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2));
+      mass_speed +=
+          2440 * 1e-9 * std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2));
     }
   }
   const double e0 = sim.kinetic_energy() + sim.strain_energy();

@@ -35,7 +35,9 @@ std::string with_material(const std::string& material_body) {
 const std::string kGoodMaterial =
     param("Model", "PMB") + param("Density", "2440 kg/m^3") + param("Bulk Modulus", "48 GPa");
 
-TEST(DeckErrors, GoodDeckIsAccepted) { EXPECT_EQ(error_of(with_material(kGoodMaterial)), ""); }
+TEST(DeckErrors, GoodDeckIsAccepted) {
+  EXPECT_EQ(error_of(with_material(kGoodMaterial)), "");
+}
 
 TEST(DeckErrors, UnknownParameter) {
   const auto m = error_of(with_material(kGoodMaterial + param("Colour", "red")));
@@ -91,7 +93,8 @@ TEST(DeckErrors, OutOfRange) {
   test::CubeDeck d;
   d.solver = param("Number of Steps", "10", "int") + param("Safety Factor", "1.5", "double");
   const auto safety = error_of(d.xml());
-  EXPECT_NE(safety.find("Solver/Safety Factor: value 1.5 is out of range (0, 1]"), std::string::npos)
+  EXPECT_NE(safety.find("Solver/Safety Factor: value 1.5 is out of range (0, 1]"),
+            std::string::npos)
       << safety;
 }
 
@@ -112,8 +115,9 @@ TEST(DeckErrors, MissingRequired) {
 }
 
 TEST(DeckErrors, MalformedXml) {
-  const auto m = error_of("<ParameterList name=\"pdimpact\">\n<ParameterList name=\"Solver\">\n"
-                          "</ParameterList>\n");
+  const auto m = error_of(
+      "<ParameterList name=\"pdimpact\">\n<ParameterList name=\"Solver\">\n"
+      "</ParameterList>\n");
   EXPECT_NE(m.find("bad.xml: malformed XML deck"), std::string::npos) << m;
 }
 

@@ -21,7 +21,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kSide = 16;
 constexpr double kBulk = 48e9;
 
-int central_node() { return kSide / 2 + kSide * (kSide / 2 + kSide * (kSide / 2)); }
+int central_node() {
+  return kSide / 2 + kSide * (kSide / 2 + kSide * (kSide / 2));
+}
 
 /// sum over lattice offsets within m spacings of |xi|/h, divided by pi m^4: computed here without
 /// the library, as the independent reference for the continuum-micromodulus quadrature error.

@@ -27,13 +27,13 @@ double measured_bar_speed(const std::string& micromodulus, int width) {
   const std::string xml = list(
       "pdimpact",
       list("Discretization", param("Grid Spacing", "1 mm")) +
-          list("Materials", list("solid", param("Density", "2440 kg/m^3") +
-                                              param("Bulk Modulus", "48 GPa") +
-                                              param("Micromodulus", micromodulus))) +
-          list("Regions", list("bar", param("Material", "solid") +
-                                          param("Lower Corner", "0 0 0 mm") +
-                                          param("Upper Corner", std::to_string(length) + " " + w +
-                                                                    " " + w + " mm"))) +
+          list("Materials",
+               list("solid", param("Density", "2440 kg/m^3") + param("Bulk Modulus", "48 GPa") +
+                                 param("Micromodulus", micromodulus))) +
+          list("Regions",
+               list("bar", param("Material", "solid") + param("Lower Corner", "0 0 0 mm") +
+                               param("Upper Corner",
+                                     std::to_string(length) + " " + w + " " + w + " mm"))) +
           list("Node Sets", list("end", param("Lower Corner", "0 0 0 mm") +
                                             param("Upper Corner", "1 " + w + " " + w + " mm"))) +
           list("Boundary Conditions",

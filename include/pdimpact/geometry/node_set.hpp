@@ -14,11 +14,11 @@ namespace pdimpact {
 
 struct Shape {
   enum class Type { All, Box, Cylinder, Frame } type = Type::All;
-  std::array<double, 3> lower{}, upper{};  // Box, Frame (outer box)
+  std::array<double, 3> lower{}, upper{};                // Box, Frame (outer box)
   std::array<double, 2> window_lower{}, window_upper{};  // Frame: open window in x-y
-  std::array<double, 3> center{};  // Cylinder
-  int axis = 2;                    // Cylinder axis: 0 x, 1 y, 2 z
-  double radius = 0, length = 0;   // Cylinder
+  std::array<double, 3> center{};                        // Cylinder
+  int axis = 2;                                          // Cylinder axis: 0 x, 1 y, 2 z
+  double radius = 0, length = 0;                         // Cylinder
 
   /// True when p lies in the shape; boundaries are inclusive to a relative tolerance.
   bool contains(const std::array<double, 3>& p, double tolerance) const;

@@ -73,8 +73,8 @@ class Schema {
   Schema& integer(const std::string& name, const std::string& doc, const std::string& def,
                   Range range = {});
   Schema& boolean(const std::string& name, const std::string& doc, bool def);
-  Schema& choice(const std::string& name, const std::string& doc,
-                 std::vector<std::string> choices, const std::string& def = "");
+  Schema& choice(const std::string& name, const std::string& doc, std::vector<std::string> choices,
+                 const std::string& def = "");
   Schema& text(const std::string& name, const std::string& doc, const std::string& def = "",
                bool required = false);
 

@@ -20,8 +20,8 @@ enum class Micromodulus {
 
 struct PmbMaterial {
   std::string name;
-  double density = 0;       // [kg/m^3]
-  double bulk_modulus = 0;  // [Pa]
+  double density = 0;          // [kg/m^3]
+  double bulk_modulus = 0;     // [Pa]
   double fracture_energy = 0;  // G0 [J/m^2]; 0 when the critical stretch is given or absent
   double critical_stretch = std::numeric_limits<double>::infinity();  // given, or from G0
   Micromodulus micromodulus = Micromodulus::NodeFamily;

@@ -8,7 +8,8 @@ namespace pdimpact::output {
 
 /// Calls `write(temporary_path)` then renames the temporary to `path`. On any failure the
 /// temporary is removed and a RunError names the file.
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 /// Writes `text` to `path` atomically.
 void write_text_atomically(const std::string& path, const std::string& text);

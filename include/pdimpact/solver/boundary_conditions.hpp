@@ -20,11 +20,11 @@ struct BoundaryCondition {
   Type type = Type::Fixed;
   int node_set = 0;
   std::array<bool, 3> components{true, true, true};  // Fixed, PrescribedVelocity
-  std::array<double, 3> value{};    // velocity [m/s] or force density [N/m^3]
-  Profile profile = Profile::Ramp;  // PrescribedVelocity, BodyForce
-  double ramp_time = 0;             // [s]: linear rise from zero
-  double duration = 0;              // [s]: half-sine length
-  std::array<double, 9> gradient{};  // InitialVelocity, row-major dv_i/dx_j [1/s]
+  std::array<double, 3> value{};                     // velocity [m/s] or force density [N/m^3]
+  Profile profile = Profile::Ramp;                   // PrescribedVelocity, BodyForce
+  double ramp_time = 0;                              // [s]: linear rise from zero
+  double duration = 0;                               // [s]: half-sine length
+  std::array<double, 9> gradient{};                  // InitialVelocity, row-major dv_i/dx_j [1/s]
   std::array<double, 3> origin{};
 
   /// Time function multiplying `value`.

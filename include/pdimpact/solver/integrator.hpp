@@ -7,8 +7,8 @@
 namespace pdimpact {
 
 /// v += h f / rho, with f the force density.
-void half_kick(const VectorField& v, const VectorField& force, const ScalarField& density,
-               double h, int count);
+void half_kick(const VectorField& v, const VectorField& force, const ScalarField& density, double h,
+               int count);
 /// u += dt v; y = x + u.
 void drift(const VectorField& u, const VectorField& y, const VectorField& x, const VectorField& v,
            double dt, int count);

@@ -9,7 +9,9 @@
 namespace pdimpact {
 
 /// Bond constants are symmetric in (i, j), so both stored copies of a bond see the same values.
-KOKKOS_INLINE_FUNCTION double bond_stiffness(double ki, double kj) { return 0.5 * (ki + kj); }
+KOKKOS_INLINE_FUNCTION double bond_stiffness(double ki, double kj) {
+  return 0.5 * (ki + kj);
+}
 KOKKOS_INLINE_FUNCTION double bond_critical_stretch(double si, double sj) {
   return si < sj ? si : sj;
 }
