@@ -8,6 +8,8 @@ add_executable(pdimpact_unit_tests
   unit/test_wave_speed.cpp
   unit/test_fracture_energy.cpp
   unit/test_deck_errors.cpp
+  unit/test_units.cpp
+  unit/test_boundary_conditions.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_options(pdimpact_unit_tests PRIVATE -Wall -Wextra)

@@ -207,7 +207,10 @@ std::vector<std::string> Simulation::history_columns() const {
       "step", "time_s", "kinetic_energy_J", "strain_energy_J", "total_energy_J", "broken_bonds"};
   for (const auto& bc : conditions_) {
     if (!bc.constrains_velocity()) continue;
-    for (const char* axis : {"x", "y", "z"}) c.push_back("reaction_" + bc.name + "_" + axis + "_N");
+    std::string name = bc.name;  // CSV-friendly: no spaces or commas
+    std::replace_if(
+        name.begin(), name.end(), [](char ch) { return ch == ' ' || ch == ','; }, '_');
+    for (const char* axis : {"x", "y", "z"}) c.push_back("reaction_" + name + "_" + axis + "_N");
   }
   return c;
 }
