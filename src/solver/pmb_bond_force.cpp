@@ -29,14 +29,14 @@ struct BondForceKernel {
     // results still do not depend on the thread count.
     PDIMPACT_SIMD_SUM3(f0, f1, f2)
     for (std::int64_t b = begin; b < end; ++b) {
-      const int j = neighbors[b];
+      const std::size_t j = neighbors[b];
       const double e0 = y[3 * j] - yi0, e1 = y[3 * j + 1] - yi1, e2 = y[3 * j + 2] - yi2;
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
       const double stretch = r * inv_length[b] - 1.0;
-      // Branch-free; a broken bond stays broken.
+      const bool was_broken = broken[b];
       const bool alive =
-          (broken[b] == 0) & (stretch <= bond_critical_stretch(si, critical[j])) & (r > 0);
-      broken[b] = !alive;
+          !was_broken & (stretch <= bond_critical_stretch(si, critical[j])) & (r > 0);
+      if (!alive & !was_broken) broken[b] = 1;  // irreversible; stores only on failure
       const double scale = alive ? bond_stiffness(ki, stiffness[j]) * stretch * volume[j] / r : 0.0;
       f0 += scale * e0;
       f1 += scale * e1;
