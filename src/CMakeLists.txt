@@ -8,6 +8,7 @@ add_library(pdimpact_core
   family/bond_list.cpp
   material/pmb.cpp
   material/pmb_properties.cpp
+  material/laminate.cpp
   solver/pmb_bond_force.cpp
   solver/boundary_conditions.cpp
   solver/integrator.cpp
