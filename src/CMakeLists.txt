@@ -9,6 +9,8 @@ add_library(pdimpact_core
   material/pmb.cpp
   material/pmb_properties.cpp
   material/laminate.cpp
+  material/lamina.cpp
+  material/laminate_definition.cpp
   solver/pmb_bond_force.cpp
   solver/boundary_conditions.cpp
   solver/integrator.cpp

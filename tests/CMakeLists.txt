@@ -32,6 +32,10 @@ add_test(NAME cli_threads_1_vs_2
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
+add_test(NAME cli_paper_layups_check
+  COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/laminates/paper_layups.xml)
+set_tests_properties(cli_paper_layups_check PROPERTIES
+  PASS_REGULAR_EXPRESSION "laminate skin: .*A 2\\.[0-9]+e-16")
 add_test(NAME parameter_reference_is_current
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pdimpact>
           -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/parameters.md

@@ -7,6 +7,24 @@
 #include "pdimpact/driver/simulation.hpp"
 
 namespace pdimpact {
+namespace {
+
+void print_lamina(std::ostream& os, const LaminaMaterial& m) {
+  using units::format;
+  using units::kPressure;
+  os << "  material " << m.name << " (Lamina): density " << format(m.density, units::kDensity)
+     << "\n    E11 " << format(m.E11, kPressure) << ", E22 " << format(m.E22, kPressure) << ", E33 "
+     << format(m.E33, kPressure) << "\n    G12 " << format(m.G12, kPressure) << ", G13 "
+     << format(m.G13, kPressure) << ", G23 " << format(m.G23, kPressure) << "\n    nu12 " << m.nu12
+     << ", nu13 " << m.nu13 << ", nu23 " << m.nu23 << "\n    failure strains: fibre "
+     << m.fiber_tension << " / " << m.fiber_compression << ", matrix " << m.matrix_tension << " / "
+     << m.matrix_compression << ", shear " << m.matrix_shear << "\n    G_Ic "
+     << format(m.mode_I_toughness, units::kEnergyPerArea) << ", G_IIc "
+     << format(m.mode_II_toughness, units::kEnergyPerArea) << "\n    softening strain eps_0 "
+     << m.softening_strain << ", rate time tau " << format(m.rate_time, units::kTime) << "\n";
+}
+
+}  // namespace
 
 void Simulation::print_check(std::ostream& os) const {
   using units::format;
@@ -71,6 +89,8 @@ void Simulation::print_check(std::ostream& os) const {
       os << "    critical stretch s0: none (bonds never break)\n";
     }
   }
+  for (const auto& l : laminae_) print_lamina(os, l);
+  for (const auto& l : laminates_) print_laminate_report(os, l, laminae_[l.material]);
   for (const auto& s : node_sets_) os << "  node set " << s.name << ": " << s.size() << " nodes\n";
   os << "  stable time step:      " << format(stable_dt_, units::kTime)
      << " (Silling-Askari, before the safety factor)\n"

@@ -4,6 +4,8 @@
 
 #include "pdimpact/geometry/node_set.hpp"
 #include "pdimpact/geometry/region.hpp"
+#include "pdimpact/material/lamina.hpp"
+#include "pdimpact/material/laminate_definition.hpp"
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
 
@@ -20,6 +22,19 @@ input::SchemaPtr discretization_schema() {
                                "spacing ('3.015 dx'); must exceed the largest lattice spacing",
                                "3.015 dx");
   return s;
+}
+
+input::SchemaPtr material_schema() {
+  auto material = std::make_shared<input::Schema>(
+      "A material, referenced by name from regions (PMB) or laminates (Lamina).");
+  material
+      ->text("File",
+             "XML file (a ParameterList) holding this material's parameters, relative to the "
+             "deck's directory, e.g. materials/IM7_8552.xml; parameters given here override it",
+             "")
+      .variant("Model", "Constitutive model", {{"PMB", pmb_schema()}, {"Lamina", lamina_schema()}},
+               "PMB");
+  return material;
 }
 
 input::SchemaPtr solver_schema() {
@@ -107,6 +122,7 @@ input::SchemaPtr deck_schema() {
   root->text("Title", "Free text shown in the summary", "")
       .sublist("Discretization", discretization_schema())
       .sublist("Materials", list_of("Materials by name.", "material", material_schema()))
+      .sublist("Laminates", list_of("Laminates by name.", "laminate", laminate_schema()))
       .sublist("Regions",
                list_of("Regions by name; each is one lattice block.", "region", region_schema()))
       .sublist("Node Sets", list_of("Node sets by name, for boundary conditions.", "node set",

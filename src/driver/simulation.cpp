@@ -35,15 +35,34 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   horizon_ = disc.length_or_grid_multiple("Horizon", grid_spacing_);
 
   const input::Section materials = root.sublist("Materials");
-  std::vector<std::string> material_names = materials.sublist_names();
-  if (material_names.empty()) materials.fail("", "the deck defines no material");
-  for (const auto& name : material_names)
-    materials_.push_back(read_material(materials.sublist(name)));
+  if (materials.sublist_names().empty()) materials.fail("", "the deck defines no material");
+  std::vector<std::string> pmb_names;
+  for (const auto& name : materials.sublist_names()) {
+    const input::Section m = materials.sublist(name);
+    if (m.text("Model") == "Lamina") {
+      laminae_.push_back(read_lamina(m));
+    } else {
+      materials_.push_back(read_pmb(m));
+      pmb_names.push_back(name);
+    }
+  }
+  const input::Section laminates = root.sublist("Laminates");
+  for (const auto& name : laminates.sublist_names()) {
+    laminates_.push_back(read_laminate(laminates.sublist(name), laminae_));
+  }
 
   const input::Section regions = root.sublist("Regions");
   if (regions.sublist_names().empty()) regions.fail("", "the deck defines no region");
   for (const auto& name : regions.sublist_names()) {
-    regions_.push_back(read_region(regions.sublist(name), material_names, grid_spacing_));
+    const input::Section r = regions.sublist(name);
+    for (const auto& lamina : laminae_) {
+      if (r.text("Material") == lamina.name) {
+        r.fail("Material", "'" + lamina.name +
+                               "' is a Lamina material, used through Laminates; the laminate "
+                               "bond model is not available yet, so regions need a PMB material");
+      }
+    }
+    regions_.push_back(read_region(r, pmb_names, grid_spacing_));
     for (int d = 0; d < 3; ++d) {
       if (!(horizon_ > regions_.back().spacing[d])) {
         std::ostringstream os;

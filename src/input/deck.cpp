@@ -92,8 +92,50 @@ Deck Deck::parse(const std::string& xml, const std::string& name, const Schema& 
   return validated(list, name, schema);
 }
 
+namespace {
+
+std::string directory_of(const std::string& file) {
+  const auto slash = file.rfind('/');
+  return slash == std::string::npos ? "." : file.substr(0, slash);
+}
+
+/// Sublists with a "File" parameter take the parameters of that XML file (relative to the
+/// deck's directory) that they do not set themselves. Whether "File" is allowed in a sublist is
+/// the schema's business; this only merges.
+void merge_included_files(Teuchos::ParameterList& list, const std::string& deck,
+                          const std::string& path) {
+  if (list.isType<std::string>("File") && !list.get<std::string>("File").empty()) {
+    const std::string name = list.get<std::string>("File");
+    const std::string where = (path.empty() ? "" : path + "/") + "File";
+    const std::string full = name[0] == '/' ? name : directory_of(deck) + "/" + name;
+    std::ifstream in(full);
+    if (!in) throw InputError(deck, where, "cannot open '" + full + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    Teuchos::RCP<Teuchos::ParameterList> included;
+    try {
+      included = Teuchos::getParametersFromXmlString(text.str());
+    } catch (const std::exception& e) {
+      throw InputError(deck, where, "'" + full + "' is not a valid XML ParameterList");
+    }
+    for (auto it = included->begin(); it != included->end(); ++it) {
+      if (!list.isParameter(included->name(it)))
+        list.setEntry(included->name(it), included->entry(it));
+    }
+  }
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    if (list.entry(it).isList()) {
+      const std::string name = list.name(it);
+      merge_included_files(list.sublist(name), deck, path.empty() ? name : path + "/" + name);
+    }
+  }
+}
+
+}  // namespace
+
 Deck Deck::validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::string& file,
                      const Schema& schema) {
+  merge_included_files(*list, file, "");
   const auto issues = validate(*list, schema);
   if (!issues.empty()) {
     std::string message;

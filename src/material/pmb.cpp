@@ -21,7 +21,7 @@ bool PmbMaterial::breaks() const {
   return fracture_energy > 0 || std::isfinite(critical_stretch);
 }
 
-input::SchemaPtr material_schema() {
+input::SchemaPtr pmb_schema() {
   using namespace input;
   auto pmb = std::make_shared<Schema>(
       "Isotropic bond-based PMB solid: c = 18K/(pi delta^4), nu = 1/4, E = 1.5 K.");
@@ -38,12 +38,10 @@ input::SchemaPtr material_schema() {
               "lattice stores exactly 4.5 K eps^2 under dilatation eps. Node Family: scaled per "
               "node on its own family (also removes the softening of surface nodes)",
               {"Continuum", "Lattice", "Node Family"}, "Node Family");
-  auto material = std::make_shared<Schema>("A material, referenced by name from regions.");
-  material->variant("Model", "Constitutive model", {{"PMB", pmb}}, "PMB");
-  return material;
+  return pmb;
 }
 
-PmbMaterial read_material(const input::Section& s) {
+PmbMaterial read_pmb(const input::Section& s) {
   PmbMaterial m;
   m.name = s.path().substr(s.path().rfind('/') + 1);
   m.density = s.quantity("Density", units::kDensity);

@@ -42,7 +42,7 @@ TEST(DeckErrors, GoodDeckIsAccepted) {
 TEST(DeckErrors, UnknownParameter) {
   const auto m = error_of(with_material(kGoodMaterial + param("Colour", "red")));
   EXPECT_NE(m.find("bad.xml: Materials/solid/Colour: unknown parameter"), std::string::npos) << m;
-  EXPECT_NE(m.find("Valid here: 'Model'"), std::string::npos) << m;
+  EXPECT_NE(m.find("Valid here: 'File', 'Model', 'Density'"), std::string::npos) << m;
 }
 
 TEST(DeckErrors, MisspelledParameterSuggestsTheNearName) {
@@ -152,6 +152,33 @@ TEST(DeckErrors, AllProblemsReportedAtOnce) {
   const auto m = error_of(with_material(param("Model", "PMB") + param("Densty", "1 kg/m^3") +
                                         param("Bulk Modulus", "48 psf")));
   EXPECT_NE(m.find("3 problems in the deck"), std::string::npos) << m;
+}
+
+TEST(DeckErrors, IncludedMaterialFileMustExist) {
+  const auto m = error_of(with_material(param("File", "no/such/material.xml")));
+  EXPECT_NE(m.find("bad.xml: Materials/solid/File: cannot open './no/such/material.xml'"),
+            std::string::npos)
+      << m;
+}
+
+TEST(DeckErrors, LaminaNeedsItsParametersAndCannotFillARegionYet) {
+  const std::string lamina = param("Model", "Lamina") + param("Density", "98.6 lb/ft^3") +
+                             param("E11", "22.05 Msi") + param("E22", "1.355 Msi") +
+                             param("Nu12", "0.356", "double") + param("G12", "0.68 Msi");
+  const auto missing = error_of(with_material(lamina));
+  EXPECT_NE(missing.find("Materials/solid/Mode I Toughness: missing required parameter"),
+            std::string::npos)
+      << missing;
+  const std::string complete = lamina + param("Fiber Tension Failure Strain", "0.01578", "double") +
+                               param("Fiber Compression Failure Strain", "-0.01229", "double") +
+                               param("Matrix Tension Failure Strain", "0.00715", "double") +
+                               param("Matrix Compression Failure Strain", "-0.0294", "double") +
+                               param("Matrix Shear Failure Strain", "0.01944", "double") +
+                               param("Mode I Toughness", "1.14 in-lbf/in^2") +
+                               param("Mode II Toughness", "3.52 in-lbf/in^2");
+  const auto region = error_of(with_material(complete));
+  EXPECT_NE(region.find("Regions/cube/Material: 'solid' is a Lamina material"), std::string::npos)
+      << region;
 }
 
 }  // namespace

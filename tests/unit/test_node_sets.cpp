@@ -15,12 +15,11 @@ int set_size(const std::string& shape_body) {
   const std::string xml = list(
       "pdimpact",
       list("Discretization", param("Grid Spacing", "1 mm")) +
-          list("Materials", list("m", param("Density", "1000 kg/m^3") +
-                                          param("Bulk Modulus", "1 GPa"))) +
+          list("Materials",
+               list("m", param("Density", "1000 kg/m^3") + param("Bulk Modulus", "1 GPa"))) +
           list("Regions", list("plate", param("Material", "m") + param("Shape", "Plate") +
-                                            param("Center", "5 5 1 mm") +
-                                            param("Length", "10 mm") + param("Width", "10 mm") +
-                                            param("Thickness", "2 mm"))) +
+                                            param("Center", "5 5 1 mm") + param("Length", "10 mm") +
+                                            param("Width", "10 mm") + param("Thickness", "2 mm"))) +
           list("Node Sets", list("s", shape_body)) +
           list("Solver", param("Number of Steps", "1", "int")) +
           list("Output", param("Snapshots", "0", "int")));
@@ -38,8 +37,8 @@ TEST(NodeSets, ShapesSelectTheExpectedNodes) {
             128);
   // Cylinder of radius 1.6 mm about (5, 5) along z: the 12 centres within 1.6 mm (4 at 0.71,
   // 8 at 1.58) per layer.
-  EXPECT_EQ(set_size(param("Shape", "Cylinder") + param("Center", "5 5 1 mm") +
-                     param("Axis", "z") + param("Radius", "1.6 mm") + param("Length", "2 mm")),
+  EXPECT_EQ(set_size(param("Shape", "Cylinder") + param("Center", "5 5 1 mm") + param("Axis", "z") +
+                     param("Radius", "1.6 mm") + param("Length", "2 mm")),
             24);
 }
 

@@ -12,6 +12,8 @@
 #include "pdimpact/geometry/nodes.hpp"
 #include "pdimpact/geometry/region.hpp"
 #include "pdimpact/input/deck.hpp"
+#include "pdimpact/material/lamina.hpp"
+#include "pdimpact/material/laminate_definition.hpp"
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/material/pmb_properties.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
@@ -90,6 +92,8 @@ class Simulation {
   double grid_spacing_ = 0;
   double horizon_ = 0;
   std::vector<PmbMaterial> materials_;
+  std::vector<LaminaMaterial> laminae_;
+  std::vector<LaminateDefinition> laminates_;
   std::vector<Region> regions_;
   Nodes nodes_;
   BondList bonds_;

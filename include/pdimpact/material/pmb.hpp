@@ -34,7 +34,8 @@ struct PmbMaterial {
   bool breaks() const;
 };
 
-input::SchemaPtr material_schema();
-PmbMaterial read_material(const input::Section& s);
+/// Parameters of a material with Model = PMB.
+input::SchemaPtr pmb_schema();
+PmbMaterial read_pmb(const input::Section& s);
 
 }  // namespace pdimpact

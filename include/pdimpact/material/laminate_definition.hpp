@@ -1,0 +1,31 @@
+#pragma once
+// A laminate of the deck: a lamina material, a layup and its smearing into sublaminates, with the
+// classical-lamination-theory report `pdimpact check` prints.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "pdimpact/input/deck.hpp"
+#include "pdimpact/input/schema.hpp"
+#include "pdimpact/material/lamina.hpp"
+#include "pdimpact/material/laminate.hpp"
+
+namespace pdimpact {
+
+struct LaminateDefinition {
+  std::string name;
+  std::string layup;
+  int material = 0;                         // index into the lamina materials
+  std::vector<laminate::Ply> plies;         // the real stack, top down
+  std::vector<laminate::Ply> sublaminates;  // the smeared stack the model discretises
+};
+
+input::SchemaPtr laminate_schema();
+LaminateDefinition read_laminate(const input::Section& s,
+                                 const std::vector<LaminaMaterial>& laminae);
+
+/// A, B, D and engineering constants of the real and the smeared stack, and their mismatch.
+void print_laminate_report(std::ostream& os, const LaminateDefinition& laminate,
+                           const LaminaMaterial& lamina);
+
+}  // namespace pdimpact

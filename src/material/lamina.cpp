@@ -1,0 +1,82 @@
+#include "pdimpact/material/lamina.hpp"
+
+namespace pdimpact {
+
+input::SchemaPtr lamina_schema() {
+  using namespace input;
+  using units::kEnergyPerArea;
+  using units::kPressure;
+  auto s = std::make_shared<Schema>(
+      "Orthotropic composite lamina, axes 1 = fibre, 2 = in-plane transverse, 3 = through the "
+      "thickness. Values the paper does not give default to transverse isotropy about the fibre "
+      "(E33 = E22, G13 = G12, nu13 = nu12, G23 = E22 / (2 (1 + nu23))).");
+  s->quantity("Density", units::kDensity, "Mass density", "", positive(), true)
+      .quantity("E11", kPressure, "Fibre-direction modulus", "", positive(), true)
+      .quantity("E22", kPressure, "In-plane transverse modulus", "", positive(), true)
+      .real("Nu12", "Major Poisson ratio", "", between(0.0, 0.5))
+      .quantity("G12", kPressure, "In-plane shear modulus", "", positive(), true)
+      .quantity("E33", kPressure, "Through-thickness modulus; default E22", "", positive())
+      .quantity("G13", kPressure, "Transverse shear modulus 1-3; default G12", "", positive())
+      .real("Nu13", "Poisson ratio 1-3; default Nu12", "", between(0.0, 0.5), true)
+      .real("Nu23", "Poisson ratio 2-3 (not in the paper; 0.5 is typical of carbon/epoxy)", "0.5",
+            between(0.0, 0.99))
+      .quantity("G23", kPressure, "Transverse shear modulus 2-3; default E22 / (2 (1 + Nu23))", "",
+                positive())
+      .real("Fiber Tension Failure Strain", "e_ft0, from 0 degree tension", "", positive())
+      .real("Fiber Compression Failure Strain", "e_fc0 (negative), from 0 degree compression", "",
+            Range{-1.0, 0.0, false, true})
+      .real("Matrix Tension Failure Strain", "e_mt0, from 90 degree tension", "", positive())
+      .real("Matrix Compression Failure Strain", "e_mc0 (negative), from 90 degree compression", "",
+            Range{-1.0, 0.0, false, true})
+      .real("Matrix Shear Failure Strain", "e_ms0, from +-45 degree tension", "", positive())
+      .quantity("Mode I Toughness", kEnergyPerArea, "G_Ic, from the DCB test", "", positive(), true)
+      .quantity("Mode II Toughness", kEnergyPerArea, "G_IIc, from the ENF test", "", positive(),
+                true)
+      .real("Softening Strain",
+            "eps_0 of the matrix softening C_m = C_m0 / (1 + eps / eps_0) (not in the paper; "
+            "0.02 makes matrix bonds 26 % softer at e_mt0 = 0.00715)",
+            "0.02", positive())
+      .quantity("Rate Time", units::kTime,
+                "tau of the rate term D eps-dot, D = tau x bond stiffness (not in the paper; "
+                "1 us adds 1e-3 of the modulus to the stress per 1000/s of strain rate)",
+                "1 us", non_negative());
+  return s;
+}
+
+LaminaMaterial read_lamina(const input::Section& s) {
+  using units::kPressure;
+  LaminaMaterial m;
+  m.name = s.path().substr(s.path().rfind('/') + 1);
+  m.density = s.quantity("Density", units::kDensity);
+  m.E11 = s.quantity("E11", kPressure);
+  m.E22 = s.quantity("E22", kPressure);
+  m.nu12 = s.real("Nu12");
+  m.G12 = s.quantity("G12", kPressure);
+  m.E33 = s.has("E33") ? s.quantity("E33", kPressure) : m.E22;
+  m.G13 = s.has("G13") ? s.quantity("G13", kPressure) : m.G12;
+  m.nu13 = s.has("Nu13") ? s.real("Nu13") : m.nu12;
+  m.nu23 = s.real("Nu23");
+  m.G23 = s.has("G23") ? s.quantity("G23", kPressure) : m.E22 / (2.0 * (1.0 + m.nu23));
+  m.fiber_tension = s.real("Fiber Tension Failure Strain");
+  m.fiber_compression = s.real("Fiber Compression Failure Strain");
+  m.matrix_tension = s.real("Matrix Tension Failure Strain");
+  m.matrix_compression = s.real("Matrix Compression Failure Strain");
+  m.matrix_shear = s.real("Matrix Shear Failure Strain");
+  m.mode_I_toughness = s.quantity("Mode I Toughness", units::kEnergyPerArea);
+  m.mode_II_toughness = s.quantity("Mode II Toughness", units::kEnergyPerArea);
+  m.softening_strain = s.real("Softening Strain");
+  m.rate_time = s.quantity("Rate Time", units::kTime);
+  // Positive definiteness of the orthotropic compliance (nu_ij^2 < E_i / E_j and det > 0).
+  const double nu21 = m.nu12 * m.E22 / m.E11, nu31 = m.nu13 * m.E33 / m.E11,
+               nu32 = m.nu23 * m.E33 / m.E22;
+  const double det = 1 - m.nu12 * nu21 - m.nu23 * nu32 - m.nu13 * nu31 - 2 * nu21 * nu32 * m.nu13;
+  if (!(det > 0)) {
+    s.fail("Nu23",
+           "the Poisson ratios make the lamina's stiffness indefinite (1 - nu12 nu21 - "
+           "nu23 nu32 - nu13 nu31 - 2 nu21 nu32 nu13 = " +
+               std::to_string(det) + " <= 0)");
+  }
+  return m;
+}
+
+}  // namespace pdimpact
