@@ -50,20 +50,8 @@ int whole_count(const input::Section& s, const std::string& name, double extent,
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
                    double grid_spacing) {
   Region r;
-  r.name = s.path().substr(s.path().rfind('/') + 1);
-  const std::string material = s.text("Material");
-  r.material = -1;
-  for (std::size_t m = 0; m < material_names.size(); ++m) {
-    if (material_names[m] == material) r.material = static_cast<int>(m);
-  }
-  if (r.material < 0) {
-    std::string valid;
-    for (const auto& n : material_names) valid += (valid.empty() ? "'" : ", '") + n + "'";
-    const auto near = input::near_names(material, material_names);
-    s.fail("Material", "no material named '" + material + "'" +
-                           (near.empty() ? "" : "; did you mean '" + near.front() + "'?") +
-                           " Defined: " + (valid.empty() ? "none" : valid));
-  }
+  r.name = s.name();
+  r.material = s.resolve("Material", material_names, "material");
   std::array<double, 3> extent{};
   std::array<double, 3> lower{};
   if (s.text("Shape") == "Box") {

@@ -17,6 +17,20 @@ void Section::fail(const std::string& name, const std::string& message) const {
   throw InputError(file_, path_of(name), message);
 }
 
+int Section::resolve(const std::string& name, const std::vector<std::string>& defined,
+                     const std::string& what) const {
+  const std::string value = text(name);
+  for (std::size_t k = 0; k < defined.size(); ++k) {
+    if (defined[k] == value) return static_cast<int>(k);
+  }
+  std::string list;
+  for (const auto& d : defined) list += (list.empty() ? "'" : ", '") + d + "'";
+  const auto near = near_names(value, defined);
+  fail(name, "no " + what + " named '" + value + "'" +
+                 (near.empty() ? "" : "; did you mean '" + near.front() + "'?") +
+                 " Defined: " + (list.empty() ? "none" : list));
+}
+
 double Section::quantity(const std::string& name, units::Dimension d) const {
   return vector(name, d, 1).front();
 }

@@ -46,7 +46,7 @@ input::SchemaPtr lamina_schema() {
 LaminaMaterial read_lamina(const input::Section& s) {
   using units::kPressure;
   LaminaMaterial m;
-  m.name = s.path().substr(s.path().rfind('/') + 1);
+  m.name = s.name();
   m.density = s.quantity("Density", units::kDensity);
   m.E11 = s.quantity("E11", kPressure);
   m.E22 = s.quantity("E22", kPressure);

@@ -24,20 +24,10 @@ input::SchemaPtr laminate_schema() {
 LaminateDefinition read_laminate(const input::Section& s,
                                  const std::vector<LaminaMaterial>& laminae) {
   LaminateDefinition l;
-  l.name = s.path().substr(s.path().rfind('/') + 1);
-  const std::string material = s.text("Material");
-  l.material = -1;
+  l.name = s.name();
   std::vector<std::string> names;
-  for (std::size_t k = 0; k < laminae.size(); ++k) {
-    names.push_back(laminae[k].name);
-    if (laminae[k].name == material) l.material = static_cast<int>(k);
-  }
-  if (l.material < 0) {
-    std::string valid;
-    for (const auto& n : names) valid += (valid.empty() ? "'" : ", '") + n + "'";
-    s.fail("Material", "no material with Model = Lamina named '" + material +
-                           "'; defined: " + (valid.empty() ? "none" : valid));
-  }
+  for (const auto& m : laminae) names.push_back(m.name);
+  l.material = s.resolve("Material", names, "material with Model = Lamina");
   l.layup = s.text("Layup");
   try {
     l.plies = laminate::parse_layup(l.layup, s.quantity("Ply Thickness", units::kLength));

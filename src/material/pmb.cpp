@@ -43,7 +43,7 @@ input::SchemaPtr pmb_schema() {
 
 PmbMaterial read_pmb(const input::Section& s) {
   PmbMaterial m;
-  m.name = s.path().substr(s.path().rfind('/') + 1);
+  m.name = s.name();
   m.density = s.quantity("Density", units::kDensity);
   m.bulk_modulus = s.quantity("Bulk Modulus", units::kPressure);
   if (s.has("Fracture Energy") && s.has("Critical Stretch")) {

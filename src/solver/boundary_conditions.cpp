@@ -43,22 +43,10 @@ input::SchemaPtr boundary_condition_schema() {
 BoundaryCondition read_boundary_condition(const input::Section& s,
                                           const std::vector<NodeSet>& node_sets) {
   BoundaryCondition bc;
-  bc.name = s.path().substr(s.path().rfind('/') + 1);
-  const std::string set = s.text("Node Set");
-  bc.node_set = -1;
+  bc.name = s.name();
   std::vector<std::string> names;
-  for (std::size_t k = 0; k < node_sets.size(); ++k) {
-    names.push_back(node_sets[k].name);
-    if (node_sets[k].name == set) bc.node_set = static_cast<int>(k);
-  }
-  if (bc.node_set < 0) {
-    const auto near = input::near_names(set, names);
-    std::string valid;
-    for (const auto& n : names) valid += (valid.empty() ? "'" : ", '") + n + "'";
-    s.fail("Node Set", "no node set named '" + set + "'" +
-                           (near.empty() ? "" : "; did you mean '" + near.front() + "'?") +
-                           " Defined: " + (valid.empty() ? "none" : valid));
-  }
+  for (const auto& n : node_sets) names.push_back(n.name);
+  bc.node_set = s.resolve("Node Set", names, "node set");
   const std::string type = s.text("Type");
   if (type == "Fixed" || type == "Prescribed Velocity") {
     bc.components = {false, false, false};
@@ -100,8 +88,8 @@ BoundaryCondition read_boundary_condition(const input::Section& s,
     bc.ramp_time = s.quantity("Ramp Time", units::kTime);
   }
   if (node_sets[bc.node_set].size() == 0) {
-    s.fail("Node Set",
-           "node set '" + set + "' holds no nodes; check its shape against the regions");
+    s.fail("Node Set", "node set '" + node_sets[bc.node_set].name +
+                           "' holds no nodes; check its shape against the regions");
   }
   return bc;
 }

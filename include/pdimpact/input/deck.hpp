@@ -33,6 +33,13 @@ class Section {
   /// Names of the sublists, in deck order (materials, regions, ...).
   std::vector<std::string> sublist_names() const;
 
+  /// The section's own name: the last component of its path ("steel" of "Materials/steel").
+  std::string name() const { return path_.substr(path_.rfind('/') + 1); }
+  /// Index of the text parameter `name`'s value in `defined`; otherwise fails, naming the near
+  /// and the defined names. `what` names an entry in the message ("material", "node set").
+  int resolve(const std::string& name, const std::vector<std::string>& defined,
+              const std::string& what) const;
+
   std::string path_of(const std::string& name) const;
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
