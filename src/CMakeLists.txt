@@ -11,6 +11,7 @@ add_library(pdimpact_core
   material/laminate.cpp
   material/lamina.cpp
   material/laminate_definition.cpp
+  material/lamina_calibration.cpp
   solver/pmb_bond_force.cpp
   solver/boundary_conditions.cpp
   solver/integrator.cpp

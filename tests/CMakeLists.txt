@@ -12,6 +12,7 @@ add_executable(pdimpact_unit_tests
   unit/test_boundary_conditions.cpp
   unit/test_node_sets.cpp
   unit/test_laminate.cpp
+  unit/test_lamina_calibration.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_options(pdimpact_unit_tests PRIVATE -Wall -Wextra)
