@@ -13,6 +13,7 @@ add_library(pdimpact_core
   material/laminate_definition.cpp
   material/lamina_calibration.cpp
   solver/pmb_bond_force.cpp
+  contact/rigid_impactor.cpp
   solver/boundary_conditions.cpp
   solver/integrator.cpp
   output/atomic_file.cpp

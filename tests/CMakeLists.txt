@@ -13,6 +13,7 @@ add_executable(pdimpact_unit_tests
   unit/test_node_sets.cpp
   unit/test_laminate.cpp
   unit/test_lamina_calibration.cpp
+  unit/test_impactor.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_options(pdimpact_unit_tests PRIVATE -Wall -Wextra)

@@ -138,7 +138,7 @@ std::string describe(const Dimension& d) {
       {{-1, 1, -2}, "pressure (stress, modulus)"},
       {{1, 1, -2}, "force"},
       {{2, 1, -2}, "energy"},
-      {{0, 1, -2}, "energy per area"},
+      {{0, 1, -2}, "energy per area (or stiffness)"},
       {{-2, 1, -2}, "force per volume"},
       {{0, 0, -1}, "rate"}};
   auto it = names.find({d.length, d.mass, d.time});
@@ -158,7 +158,7 @@ std::string examples(const Dimension& d) {
       {{-1, 1, -2}, "'22.05 Msi' or '152 GPa'"},
       {{1, 1, -2}, "'100 lbf' or '1 kN'"},
       {{2, 1, -2}, "'10 J'"},
-      {{0, 1, -2}, "'1.14 in-lbf/in^2' or '200 J/m^2'"},
+      {{0, 1, -2}, "'1.14 in-lbf/in^2', '200 J/m^2' or '1e8 N/m'"},
       {{-2, 1, -2}, "'1e6 N/m^3'"},
       {{0, 0, -1}, "'1000 1/s'"}};
   auto it = ex.find({d.length, d.mass, d.time});

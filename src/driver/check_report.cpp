@@ -92,6 +92,22 @@ void Simulation::print_check(std::ostream& os) const {
   for (const auto& l : laminae_) print_lamina(os, l);
   for (const auto& l : laminates_) print_laminate_report(os, l, laminae_[l.material]);
   for (const auto& s : node_sets_) os << "  node set " << s.name << ": " << s.size() << " nodes\n";
+  if (impactor_) {
+    const RigidImpactor& m = *impactor_;
+    const char* shapes[] = {"sphere", "flat cylinder", "hemispherical cylinder"};
+    os << "  impactor: " << shapes[static_cast<int>(m.shape.type)] << ", radius "
+       << format(m.shape.radius, units::kLength) << ", mass " << format(m.mass, units::kMass)
+       << ", speed "
+       << format(std::sqrt(m.velocity[0] * m.velocity[0] + m.velocity[1] * m.velocity[1] +
+                           m.velocity[2] * m.velocity[2]),
+                 units::kVelocity)
+       << ", kinetic energy " << format(m.kinetic_energy(), units::kEnergy) << "\n"
+       << "    contact stiffness " << format(m.contact_stiffness, units::kStiffness)
+       << " per node (largest node bond stiffness "
+       << format(max_node_stiffness(bond_data(), n), units::kStiffness) << "), friction "
+       << m.friction << "\n"
+       << "    stable step without contact " << format(bond_stable_dt_, units::kTime) << "\n";
+  }
   os << "  stable time step:      " << format(stable_dt_, units::kTime)
      << " (Silling-Askari, before the safety factor)\n"
      << "  time step:             " << format(dt_, units::kTime) << " (safety factor "

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "pdimpact/contact/rigid_impactor.hpp"
 #include "pdimpact/geometry/node_set.hpp"
 #include "pdimpact/geometry/region.hpp"
 #include "pdimpact/material/lamina.hpp"
@@ -100,6 +101,7 @@ void describe(std::ostream& os, const input::Schema& schema, const std::string& 
     table(os, sub->parameters());
   }
   for (const auto& [name, sub] : schema.sublists()) {
+    if (schema.is_optional_sublist(name)) os << "Optional sublist `" << name << "`:\n\n";
     describe(os, *sub, path.empty() ? name : path + "/" + name);
   }
   if (schema.entries_schema()) {
@@ -129,6 +131,7 @@ input::SchemaPtr deck_schema() {
                                     node_set_schema()))
       .sublist("Boundary Conditions", list_of("Boundary conditions by name.", "boundary condition",
                                               boundary_condition_schema()))
+      .optional_sublist("Impactor", impactor_schema())
       .sublist("Solver", solver_schema())
       .sublist("Output", output_schema());
   return root;

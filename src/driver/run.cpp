@@ -107,6 +107,14 @@ RunSummary Simulation::run(std::ostream& log) {
        << "strain_energy_J: " << s.strain_energy << "\n"
        << "broken_bonds: " << s.broken_bonds << "\n"
        << "max_damage: " << s.max_damage << "\n";
+  if (impactor_) {
+    const RigidImpactor& m = *impactor_;
+    text << "impactor_velocity_m_s: " << m.velocity[0] << " " << m.velocity[1] << " "
+         << m.velocity[2] << "\n"
+         << "impactor_position_m: " << m.position[0] << " " << m.position[1] << " " << m.position[2]
+         << "\n"
+         << "impactor_kinetic_energy_J: " << m.kinetic_energy() << "\n";
+  }
   for (const auto& [phase, seconds] : timers_.seconds()) {
     std::string key = phase;
     std::replace(key.begin(), key.end(), ' ', '_');

@@ -111,7 +111,13 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
 
   const input::Section solver = root.sublist("Solver");
   safety_factor_ = solver.real("Safety Factor");
-  stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n);
+  double contact_spring = 0;
+  if (root.has_sublist("Impactor")) {
+    impactor_ = read_impactor(root.sublist("Impactor"), max_node_stiffness(bond_data(), n));
+    contact_spring = impactor_->contact_stiffness;
+  }
+  bond_stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n);
+  stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n, contact_spring);
   if (!std::isfinite(stable_dt_)) {
     solver.fail("Time Step",
                 "no node has a bond, so there is no stable time step; is the horizon "
@@ -126,6 +132,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
       os << units::format(dt_, units::kTime)
          << " exceeds Safety Factor x stable step = " << safety_factor_ << " x "
          << units::format(stable_dt_, units::kTime) << " = " << units::format(limit, units::kTime)
+         << (impactor_ ? " (the stable step includes the impactor's contact stiffness)" : "")
          << "; reduce it, remove it to use the limit, or set Force Time Step to true";
       solver.fail("Time Step", os.str());
     }
@@ -169,6 +176,15 @@ void Simulation::compute_forces() {
       }
     }
   });
+  if (impactor_) {
+    timers_.time("contact",
+                 [&] { apply_contact(*impactor_, y_, v_, nodes_.volume, f_, nodes_.count); });
+  }
+}
+
+void Simulation::kick_impactor(double h) {
+  if (!impactor_) return;
+  for (int d = 0; d < 3; ++d) impactor_->velocity[d] += h * impactor_->force[d] / impactor_->mass;
 }
 
 void Simulation::apply_constraints(double time) {
@@ -183,12 +199,17 @@ void Simulation::apply_constraints(double time) {
 void Simulation::step() {
   const int n = nodes_.count;
   timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
+  kick_impactor(0.5 * dt_);
   apply_constraints(time_ + 0.5 * dt_);
   timers_.time("integration", [&] { drift(u_, y_, nodes_.x, v_, dt_, n); });
+  if (impactor_) {
+    for (int d = 0; d < 3; ++d) impactor_->position[d] += dt_ * impactor_->velocity[d];
+  }
   time_ += dt_;
   ++step_;
   compute_forces();
   timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
+  kick_impactor(0.5 * dt_);
   apply_constraints(time_);
 }
 

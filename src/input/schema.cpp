@@ -152,6 +152,18 @@ Schema& Schema::sublist(const std::string& name, SchemaPtr schema) {
   return *this;
 }
 
+Schema& Schema::optional_sublist(const std::string& name, SchemaPtr schema) {
+  optional_sublists_.push_back(name);
+  return sublist(name, std::move(schema));
+}
+
+bool Schema::is_optional_sublist(const std::string& name) const {
+  for (const auto& n : optional_sublists_) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
 Schema& Schema::entries(const std::string& what, SchemaPtr schema) {
   entries_what_ = what;
   entries_ = std::move(schema);

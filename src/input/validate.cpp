@@ -208,7 +208,7 @@ std::vector<Issue> validate(Teuchos::ParameterList& list, const Schema& base,
     }
   }
   for (const auto& [name, schema] : sublists) {
-    if (list.isSublist(name)) continue;
+    if (list.isSublist(name) || base.is_optional_sublist(name)) continue;
     auto more = validate(list.sublist(name), *schema, child_path(path, name));
     issues.insert(issues.end(), more.begin(), more.end());
   }

@@ -101,7 +101,8 @@ std::int64_t broken_bond_count(const BondKernelData& d) {
   return count / 2;  // each bond is stored at both ends
 }
 
-double stable_time_step(const BondKernelData& d, const ScalarField& density, int count) {
+double stable_time_step(const BondKernelData& d, const ScalarField& density, int count,
+                        double node_spring) {
   double dt = std::numeric_limits<double>::infinity();
   Kokkos::parallel_reduce(
       "pdimpact::stable_time_step", NodeRange(0, count),
@@ -113,12 +114,28 @@ double stable_time_step(const BondKernelData& d, const ScalarField& density, int
           sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
         }
         if (sum > 0) {
-          const double dt_i = sqrt_(2.0 * density(i) / sum);
+          const double dt_i = sqrt_(2.0 * density(i) / (sum + node_spring / d.volume(i)));
           m = dt_i < m ? dt_i : m;
         }
       },
       Kokkos::Min<double>(dt));
   return dt;
+}
+
+double max_node_stiffness(const BondKernelData& d, int count) {
+  double k = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::max_node_stiffness", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i, double& m) {
+        double sum = 0;
+        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
+          const int j = d.neighbors(b);
+          sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
+        }
+        m = sum * d.volume(i) > m ? sum * d.volume(i) : m;
+      },
+      Kokkos::Max<double>(k));
+  return k;
 }
 
 }  // namespace pdimpact

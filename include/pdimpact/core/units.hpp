@@ -28,6 +28,7 @@ inline constexpr Dimension kPressure{-1, 1, -2};
 inline constexpr Dimension kForce{1, 1, -2};
 inline constexpr Dimension kEnergy{2, 1, -2};
 inline constexpr Dimension kEnergyPerArea{0, 1, -2};
+inline constexpr Dimension kStiffness{0, 1, -2};      // force per length, as energy per area
 inline constexpr Dimension kForceDensity{-2, 1, -2};  // force per volume
 inline constexpr Dimension kStrainRate{0, 0, -1};
 

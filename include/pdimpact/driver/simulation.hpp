@@ -3,9 +3,11 @@
 // conditions) and the explicit time loop with its output.
 #include <array>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "pdimpact/contact/rigid_impactor.hpp"
 #include "pdimpact/core/phase_timer.hpp"
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/geometry/node_set.hpp"
@@ -75,6 +77,8 @@ class Simulation {
   const VectorField& displacement() const { return u_; }
   const VectorField& velocity() const { return v_; }
   const VectorField& force() const { return f_; }
+  /// The rigid impactor, or nullptr when the deck has none.
+  const RigidImpactor* impactor() const { return impactor_ ? &*impactor_ : nullptr; }
   const PhaseTimer& timers() const { return timers_; }
   PhaseTimer& timers() { return timers_; }
   /// Bytes held by node and bond arrays.
@@ -84,6 +88,8 @@ class Simulation {
  private:
   void compute_forces();
   void apply_constraints(double time);
+  /// Impactor velocity += h F / M.
+  void kick_impactor(double h);
   std::vector<double> history_row() const;
   std::vector<std::string> history_columns() const;
 
@@ -101,9 +107,11 @@ class Simulation {
   std::vector<NodeSet> node_sets_;
   std::vector<BoundaryCondition> conditions_;
   OutputSettings output_;
+  std::optional<RigidImpactor> impactor_;
 
   VectorField u_, v_, y_, f_;
   double stable_dt_ = 0;
+  double bond_stable_dt_ = 0;  // without the contact spring
   double safety_factor_ = 0.8;
   double dt_ = 0;
   long total_steps_ = 0;

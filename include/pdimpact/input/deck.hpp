@@ -19,6 +19,7 @@ class Section {
       : list_(&list), path_(std::move(path)), file_(std::move(file)) {}
 
   bool has(const std::string& name) const { return list_->isParameter(name); }
+  bool has_sublist(const std::string& name) const { return list_->isSublist(name); }
   double quantity(const std::string& name, units::Dimension d) const;
   std::vector<double> vector(const std::string& name, units::Dimension d, int n) const;
   std::array<double, 3> vector3(const std::string& name, units::Dimension d) const;

@@ -80,6 +80,9 @@ class Schema {
 
   /// A sublist with a fixed name, created (with its defaults) when the deck omits it.
   Schema& sublist(const std::string& name, SchemaPtr schema);
+  /// A sublist with a fixed name that may be absent (the feature is then off).
+  Schema& optional_sublist(const std::string& name, SchemaPtr schema);
+  bool is_optional_sublist(const std::string& name) const;
   /// Any number of sublists with user-chosen names (materials, regions, ...), each validated
   /// against `schema`. `what` names one entry in messages ("material").
   Schema& entries(const std::string& what, SchemaPtr schema);
@@ -100,6 +103,7 @@ class Schema {
   std::string doc_;
   std::vector<Parameter> parameters_;
   std::vector<std::pair<std::string, SchemaPtr>> sublists_;
+  std::vector<std::string> optional_sublists_;
   std::string entries_what_;
   SchemaPtr entries_;
   std::string variant_key_;

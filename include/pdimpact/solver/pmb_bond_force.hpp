@@ -49,8 +49,13 @@ void compute_damage(const BondKernelData& data, const ScalarField& damage, int c
 /// Number of broken bonds (each physical bond counted once).
 std::int64_t broken_bond_count(const BondKernelData& data);
 
-/// Silling-Askari stable step min_i sqrt(2 rho_i / sum_j V_j c_ij / |xi_ij|) [s], before the
-/// safety factor.
-double stable_time_step(const BondKernelData& data, const ScalarField& density, int count);
+/// Silling-Askari stable step min_i sqrt(2 rho_i / (sum_j V_j c_ij / |xi_ij| + k / V_i)) [s],
+/// before the safety factor; `node_spring` k [N/m] is a contact spring every node may carry.
+double stable_time_step(const BondKernelData& data, const ScalarField& density, int count,
+                        double node_spring = 0);
+
+/// The largest spring stiffness of a node on its bonds, max_i V_i sum_j V_j c_ij / |xi_ij|
+/// [N/m]: the scale of the default contact stiffness.
+double max_node_stiffness(const BondKernelData& data, int count);
 
 }  // namespace pdimpact

@@ -1,0 +1,149 @@
+#include "pdimpact/contact/rigid_impactor.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace pdimpact {
+
+double RigidImpactor::kinetic_energy() const {
+  return 0.5 * mass *
+         (velocity[0] * velocity[0] + velocity[1] * velocity[1] + velocity[2] * velocity[2]);
+}
+
+input::SchemaPtr impactor_schema() {
+  using namespace input;
+  using units::kLength;
+  auto sphere = std::make_shared<Schema>("A sphere; Position is its centre.");
+  auto flat = std::make_shared<Schema>(
+      "A cylinder with a flat face and a rounded edge; Position is the centre of the face.");
+  flat->quantity("Length", kLength, "Cylinder length behind the face", "", positive(), true)
+      .quantity("Edge Radius", kLength, "Fillet radius of the face's edge", "0 m", non_negative());
+  auto nose = std::make_shared<Schema>(
+      "A cylinder with a hemispherical nose (the modified ASTM D8101 projectile); Position is "
+      "the hemisphere's centre.");
+  nose->quantity("Length", kLength, "Cylinder length behind the hemisphere's centre", "",
+                 positive(), true);
+  auto s = std::make_shared<Schema>(
+      "A rigid impactor (translation only) in penalty contact with all nodes. Absent: none.");
+  s->quantity("Radius", kLength, "Radius of the sphere or cylinder", "", positive(), true)
+      .quantity("Mass", units::kMass, "Impactor mass; or give Density", "", positive())
+      .quantity("Density", units::kDensity, "Density, from which the mass follows", "", positive())
+      .vector("Position", kLength, 3, "Nose centre at t = 0 (see Shape)", "", true)
+      .vector("Velocity", units::kVelocity, 3, "Initial velocity", "", true)
+      .vector("Axis", units::kDimensionless, 3,
+              "Direction the nose points; default: along the velocity", "")
+      .quantity("Contact Stiffness", units::kStiffness,
+                "Penalty stiffness per node; default: the bond stiffness of an interior node "
+                "times Contact Stiffness Factor",
+                "", positive())
+      .real("Contact Stiffness Factor", "Multiplies the default contact stiffness", "1", positive())
+      .real("Friction", "Coulomb friction coefficient between impactor and nodes", "0",
+            non_negative())
+      .variant("Shape", "Impactor solid",
+               {{"Sphere", sphere}, {"Flat Cylinder", flat}, {"Hemispherical Cylinder", nose}},
+               "Sphere");
+  return s;
+}
+
+RigidImpactor read_impactor(const input::Section& s, double default_stiffness) {
+  RigidImpactor imp;
+  const std::string shape = s.text("Shape");
+  imp.shape.radius = s.quantity("Radius", units::kLength);
+  if (shape == "Sphere") {
+    imp.shape.type = ImpactorShape::Type::Sphere;
+  } else {
+    imp.shape.type = shape == "Flat Cylinder" ? ImpactorShape::Type::FlatCylinder
+                                              : ImpactorShape::Type::HemisphericalCylinder;
+    imp.shape.length = s.quantity("Length", units::kLength);
+    if (shape == "Flat Cylinder") {
+      imp.shape.edge_radius = s.quantity("Edge Radius", units::kLength);
+      if (imp.shape.edge_radius > imp.shape.radius || imp.shape.edge_radius > imp.shape.length) {
+        s.fail("Edge Radius", "must not exceed the Radius or the Length");
+      }
+    }
+  }
+  if (s.has("Mass") == s.has("Density")) s.fail("Mass", "give exactly one of Mass and Density");
+  if (s.has("Mass")) {
+    imp.mass = s.quantity("Mass", units::kMass);
+  } else {
+    const double pi = 3.14159265358979323846, r = imp.shape.radius;
+    double volume = 4.0 / 3.0 * pi * r * r * r;
+    if (imp.shape.type == ImpactorShape::Type::HemisphericalCylinder) {
+      volume = 2.0 / 3.0 * pi * r * r * r + pi * r * r * imp.shape.length;
+    } else if (imp.shape.type == ImpactorShape::Type::FlatCylinder) {
+      // Pappus: the fillet removes a spandrel of area (1 - pi/4) e^2 whose centroid lies
+      // e (10 - 3 pi) / (12 - 3 pi) inside the cylinder's edge.
+      const double e = imp.shape.edge_radius;
+      const double centroid = r - e * (10 - 3 * pi) / (12 - 3 * pi);
+      volume = pi * r * r * imp.shape.length - 2 * pi * centroid * (1 - pi / 4) * e * e;
+    }
+    imp.mass = s.quantity("Density", units::kDensity) * volume;
+  }
+  imp.position = s.vector3("Position", units::kLength);
+  imp.velocity = s.vector3("Velocity", units::kVelocity);
+  std::array<double, 3> axis = imp.velocity;
+  if (s.has("Axis")) axis = s.vector3("Axis", units::kDimensionless);
+  const double length = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (!(length > 0)) {
+    s.fail(s.has("Axis") ? "Axis" : "Velocity",
+           "the impactor's axis is undefined: give a non-zero Axis (or Velocity)");
+  }
+  for (int d = 0; d < 3; ++d) imp.axis[d] = axis[d] / length;
+  imp.contact_stiffness = s.has("Contact Stiffness")
+                              ? s.quantity("Contact Stiffness", units::kStiffness)
+                              : default_stiffness * s.real("Contact Stiffness Factor");
+  imp.friction = s.real("Friction");
+  return imp;
+}
+
+void apply_contact(RigidImpactor& imp, const VectorField& y, const VectorField& v,
+                   const ScalarField& volume, const VectorField& force, int count) {
+  // Fixed blocks of nodes, each summed in order; the few block sums are added on the host in
+  // order: the total does not depend on how threads share the blocks.
+  constexpr int kBlock = 4096;
+  const int blocks = (count + kBlock - 1) / kBlock;
+  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> partial("pdimpact::contact_partial",
+                                                                   blocks);
+  const ImpactorShape shape = imp.shape;
+  const double c[3] = {imp.position[0], imp.position[1], imp.position[2]};
+  const double a[3] = {imp.axis[0], imp.axis[1], imp.axis[2]};
+  const double w[3] = {imp.velocity[0], imp.velocity[1], imp.velocity[2]};
+  const double k = imp.contact_stiffness, mu = imp.friction;
+  Kokkos::parallel_for(
+      "pdimpact::impactor_contact", Kokkos::RangePolicy<ExecSpace>(0, blocks),
+      KOKKOS_LAMBDA(int block) {
+        double sum[4] = {0, 0, 0, 0};
+        const int end = (block + 1) * kBlock < count ? (block + 1) * kBlock : count;
+        for (int i = block * kBlock; i < end; ++i) {
+          const double p[3] = {y(i, 0) - c[0], y(i, 1) - c[1], y(i, 2) - c[2]};
+          double n[3];
+          const double depth = shape.penetration(p, a, n);
+          if (depth <= 0) continue;
+          double f[3] = {k * depth * n[0], k * depth * n[1], k * depth * n[2]};
+          if (mu > 0) {
+            // Coulomb friction against the sliding velocity, regularised near zero slip.
+            double slip[3] = {v(i, 0) - w[0], v(i, 1) - w[1], v(i, 2) - w[2]};
+            const double vn = slip[0] * n[0] + slip[1] * n[1] + slip[2] * n[2];
+            for (int d = 0; d < 3; ++d) slip[d] -= vn * n[d];
+            const double speed = sqrt_(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+            const double scale = mu * k * depth / (speed + 1e-3);
+            for (int d = 0; d < 3; ++d) f[d] -= scale * slip[d];
+          }
+          for (int d = 0; d < 3; ++d) {
+            force(i, d) += f[d] / volume(i);
+            sum[d] -= f[d];
+          }
+          sum[3] += 0.5 * k * depth * depth;
+        }
+        for (int q = 0; q < 4; ++q) partial(block, q) = sum[q];
+      });
+  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), partial);
+  imp.force = {0, 0, 0};
+  imp.contact_energy = 0;
+  for (int b = 0; b < blocks; ++b) {
+    for (int d = 0; d < 3; ++d) imp.force[d] += host(b, d);
+    imp.contact_energy += host(b, 3);
+  }
+}
+
+}  // namespace pdimpact
