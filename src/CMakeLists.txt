@@ -14,6 +14,7 @@ add_library(pdimpact_core
   material/lamina_calibration.cpp
   solver/pmb_bond_force.cpp
   contact/rigid_impactor.cpp
+  contact/shot_outcome.cpp
   solver/boundary_conditions.cpp
   solver/integrator.cpp
   output/atomic_file.cpp
@@ -24,6 +25,7 @@ add_library(pdimpact_core
   driver/run.cpp
   driver/progress.cpp
   driver/check_report.cpp
+  driver/ballistic_limit.cpp
 )
 target_include_directories(pdimpact_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(pdimpact_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS}
@@ -37,6 +39,9 @@ if(PDIMPACT_NATIVE)
   target_compile_options(pdimpact_core PUBLIC -march=native)
 endif()
 
+set(PDIMPACT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and matplotlib")
 add_executable(pdimpact main.cpp)
+target_compile_definitions(pdimpact PRIVATE PDIMPACT_PYTHON="${PDIMPACT_PYTHON}"
+  PDIMPACT_PLOT_V50="${PROJECT_SOURCE_DIR}/scripts/plot_v50.py")
 target_link_libraries(pdimpact PRIVATE pdimpact_core)
 target_compile_options(pdimpact PRIVATE -Wall -Wextra)

@@ -1,11 +1,13 @@
 // pdimpact command line: run, check, help.
 #include <Kokkos_Core.hpp>
 #include <Teuchos_GlobalMPISession.hpp>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/input/deck.hpp"
@@ -16,13 +18,33 @@ const char* kUsage =
     "usage: pdimpact <command> [deck.xml] [--output DIR]\n"
     "  run   deck.xml   run the simulation the deck describes\n"
     "  check deck.xml   validate the deck; print it fully defaulted and the derived values\n"
+    "  v50   deck.xml   shots that bracket the ballistic limit (deck's Ballistic Limit list)\n"
     "  help             print the reference of every deck parameter (Markdown)\n"
     "  --output DIR     write output to DIR instead of the deck's Output/Directory\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
+/// Plots of a V50 series with the post-processing script, when Python with matplotlib is there.
+int plot_ballistic_limit(const std::string& dir) {
+  const std::string command =
+      std::string(PDIMPACT_PYTHON) + " " + PDIMPACT_PLOT_V50 + " '" + dir + "'";
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "note: plots not made (" << command << " failed); the tables are complete\n";
+  }
+  return 0;
+}
+
 int run_command(const std::string& command, const std::string& deck_file,
                 const std::string& output_directory) {
   const auto deck = pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema());
+  if (command == "v50") {
+    std::string dir = output_directory;
+    if (dir.empty()) {
+      dir = deck_file.substr(deck_file.find_last_of('/') + 1);
+      dir = dir.substr(0, dir.rfind('.')) + "_v50";
+    }
+    pdimpact::run_ballistic_limit(deck, dir, std::cout);
+    return plot_ballistic_limit(dir);
+  }
   pdimpact::Simulation simulation(deck);
   if (!output_directory.empty()) simulation.set_output_directory(output_directory);
   if (command == "check") {
@@ -48,7 +70,7 @@ int main(int argc, char* argv[]) {
     std::cout << pdimpact::parameter_reference();
     return 0;
   }
-  if (command != "run" && command != "check") {
+  if (command != "run" && command != "check" && command != "v50") {
     std::cerr << "pdimpact: unknown command '" << command << "'\n" << kUsage;
     return 2;
   }

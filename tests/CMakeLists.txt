@@ -22,7 +22,6 @@ gtest_discover_tests(pdimpact_unit_tests
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads")
 
 # CLI-level regression tests. Post-processing uses the system Python, which has h5py and numpy.
-set(PDIMPACT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and matplotlib")
 set(regression ${CMAKE_CURRENT_SOURCE_DIR}/regression)
 add_test(NAME cli_bad_decks
   COMMAND ${regression}/check_bad_decks.sh $<TARGET_FILE:pdimpact> ${regression}/bad_decks)
@@ -32,6 +31,9 @@ add_test(NAME cli_output_reads_back
 add_test(NAME cli_threads_1_vs_2
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)
+add_test(NAME cli_impact_outcomes_and_v50
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/impact_check)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "pdimpact/contact/rigid_impactor.hpp"
+#include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/geometry/node_set.hpp"
 #include "pdimpact/geometry/region.hpp"
 #include "pdimpact/material/lamina.hpp"
@@ -50,7 +51,9 @@ input::SchemaPtr solver_schema() {
                 "", positive())
       .real("Safety Factor", "Fraction of the stable time step used", "0.8",
             above_zero_at_most(1.0))
-      .boolean("Force Time Step", "Accept a Time Step above the stable limit (unsafe)", false);
+      .boolean("Force Time Step", "Accept a Time Step above the stable limit (unsafe)", false)
+      .boolean("Stop When Decided",
+               "With an impactor: end the run once the shot is a perforation or a rebound", true);
   return s;
 }
 
@@ -132,6 +135,7 @@ input::SchemaPtr deck_schema() {
       .sublist("Boundary Conditions", list_of("Boundary conditions by name.", "boundary condition",
                                               boundary_condition_schema()))
       .optional_sublist("Impactor", impactor_schema())
+      .optional_sublist("Ballistic Limit", ballistic_limit_schema())
       .sublist("Solver", solver_schema())
       .sublist("Output", output_schema());
   return root;

@@ -2,6 +2,7 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -60,10 +61,23 @@ RunSummary Simulation::run(std::ostream& log) {
   auto due_step = [&](long k) {
     return std::llround(static_cast<double>(k) * total_steps_ / output_.snapshots);
   };
+  std::optional<ShotTracker> shot;
+  const double initial_impactor_energy = impactor_ ? impactor_->kinetic_energy() : 0.0;
+  if (impactor_) shot.emplace(*impactor_, nodes_.x, grid_spacing_);
+  Outcome outcome = Outcome::Undecided;
   if (output_.snapshots > 0) snapshot();
   record();
   while (step_ < total_steps_) {
     step();
+    if (shot) {
+      shot->update(*impactor_);
+      outcome = shot->decide(*impactor_, step_ == total_steps_);
+      if (outcome != Outcome::Undecided && output_.stop_when_decided) {
+        log << "shot decided at t = " << units::format(time_, units::kTime) << ": "
+            << to_string(outcome) << std::endl;
+        total_steps_ = step_;  // the remaining output treats this step as the last
+      }
+    }
     const bool last = step_ == total_steps_;
     if (step_ % output_.history_interval == 0 || last) record();
     if (output_.snapshots > 0 && snapshots_due < output_.snapshots &&
@@ -84,6 +98,13 @@ RunSummary Simulation::run(std::ostream& log) {
   s.kinetic_energy = kinetic_energy();
   s.strain_energy = strain_energy();
   s.broken_bonds = broken_bonds();
+  if (shot) {
+    s.outcome = outcome == Outcome::Undecided ? shot->decide(*impactor_, true) : outcome;
+    s.impact_velocity = shot->impact_speed();
+    s.residual_velocity = shot->residual_velocity(*impactor_);
+    s.absorbed_energy = initial_impactor_energy - impactor_->kinetic_energy();
+    s.peak_force = shot->peak_force();
+  }
   compute_damage(bond_data(), damage, nodes_.count);
   Kokkos::parallel_reduce(
       "pdimpact::max_damage", NodeRange(0, nodes_.count),
@@ -109,7 +130,13 @@ RunSummary Simulation::run(std::ostream& log) {
        << "max_damage: " << s.max_damage << "\n";
   if (impactor_) {
     const RigidImpactor& m = *impactor_;
-    text << "impactor_velocity_m_s: " << m.velocity[0] << " " << m.velocity[1] << " "
+    text << "outcome: " << to_string(s.outcome) << "\n"
+         << "impact_velocity_m_s: " << s.impact_velocity << "\n"
+         << "residual_velocity_m_s: " << s.residual_velocity << "\n"
+         << "absorbed_energy_J: " << s.absorbed_energy << "\n"
+         << "residual_energy_fraction: " << m.kinetic_energy() / initial_impactor_energy << "\n"
+         << "peak_contact_force_N: " << s.peak_force << "\n"
+         << "impactor_velocity_m_s: " << m.velocity[0] << " " << m.velocity[1] << " "
          << m.velocity[2] << "\n"
          << "impactor_position_m: " << m.position[0] << " " << m.position[1] << " " << m.position[2]
          << "\n"

@@ -111,6 +111,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
 
   const input::Section solver = root.sublist("Solver");
   safety_factor_ = solver.real("Safety Factor");
+  output_.stop_when_decided = solver.boolean("Stop When Decided");
   double contact_spring = 0;
   if (root.has_sublist("Impactor")) {
     impactor_ = read_impactor(root.sublist("Impactor"), max_node_stiffness(bond_data(), n));
@@ -245,6 +246,14 @@ std::size_t Simulation::bond_bytes() const {
 std::vector<std::string> Simulation::history_columns() const {
   std::vector<std::string> c = {
       "step", "time_s", "kinetic_energy_J", "strain_energy_J", "total_energy_J", "broken_bonds"};
+  if (impactor_) {
+    for (const char* name :
+         {"impactor_x_m", "impactor_y_m", "impactor_z_m", "impactor_vx_m_s", "impactor_vy_m_s",
+          "impactor_vz_m_s", "contact_force_x_N", "contact_force_y_N", "contact_force_z_N",
+          "contact_energy_J", "impactor_kinetic_energy_J"}) {
+      c.push_back(name);
+    }
+  }
   for (const auto& bc : conditions_) {
     if (!bc.constrains_velocity()) continue;
     std::string name = bc.name;  // CSV-friendly: no spaces or commas
@@ -258,9 +267,23 @@ std::vector<std::string> Simulation::history_columns() const {
 std::vector<double> Simulation::history_row() const {
   const double kinetic = kinetic_energy();
   const double strain = strain_energy();
-  std::vector<double> row = {
-      static_cast<double>(step_),         time_, kinetic, strain, kinetic + strain,
-      static_cast<double>(broken_bonds())};
+  // Total energy counts the impactor's kinetic and the contact energy too.
+  const double impactor_energy =
+      impactor_ ? impactor_->kinetic_energy() + impactor_->contact_energy : 0.0;
+  std::vector<double> row = {static_cast<double>(step_),
+                             time_,
+                             kinetic,
+                             strain,
+                             kinetic + strain + impactor_energy,
+                             static_cast<double>(broken_bonds())};
+  if (impactor_) {
+    const RigidImpactor& m = *impactor_;
+    for (double value :
+         {m.position[0], m.position[1], m.position[2], m.velocity[0], m.velocity[1], m.velocity[2],
+          m.force[0], m.force[1], m.force[2], m.contact_energy, m.kinetic_energy()}) {
+      row.push_back(value);
+    }
+  }
   for (const auto& bc : conditions_) {
     if (!bc.constrains_velocity()) continue;
     for (double r : reaction_force(node_sets_[bc.node_set], nodes_.volume, f_)) row.push_back(r);

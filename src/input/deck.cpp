@@ -163,6 +163,19 @@ Deck Deck::validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::strin
   return Deck(list, file);
 }
 
+Deck Deck::with_value(const std::string& path, const std::string& value,
+                      const Schema& schema) const {
+  auto copy = Teuchos::rcp(new Teuchos::ParameterList(*list_));
+  Teuchos::ParameterList* list = copy.get();
+  std::string rest = path;
+  for (auto slash = rest.find('/'); slash != std::string::npos; slash = rest.find('/')) {
+    list = &list->sublist(rest.substr(0, slash));
+    rest = rest.substr(slash + 1);
+  }
+  list->set(rest, value);
+  return validated(copy, file_, schema);
+}
+
 std::string Deck::to_xml() const {
   std::ostringstream os;
   Teuchos::writeParameterListToXmlOStream(*list_, os);

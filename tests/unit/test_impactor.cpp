@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "deck_text.hpp"
+#include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/driver/simulation.hpp"
 
 namespace pdimpact {
@@ -92,6 +93,24 @@ TEST(Impactor, ShapesPenetrationDepths) {
   EXPECT_LT(flat.penetration(corner, axis, n), 0);
   const double fillet[3] = {0.85, 0, 0.1};  // inside the fillet: 0.2 - |(0.05, 0.1)|
   EXPECT_NEAR(flat.penetration(fillet, axis, n), 0.2 - std::sqrt(0.05 * 0.05 + 0.1 * 0.1), 1e-14);
+}
+
+TEST(BallisticLimit, LambertJonasFitRecoversItsCurve) {
+  // Residual velocities on v_r = 0.8 sqrt(v^2 - 300^2), bracketed by a stop at 290 m/s.
+  BallisticLimit r;
+  for (double v : {290.0, 310.0, 350.0, 420.0}) {
+    Shot s;
+    s.impact_velocity = v;
+    s.outcome = v > 300 ? Outcome::Perforation : Outcome::Rebound;
+    s.residual_velocity = v > 300 ? 0.8 * std::sqrt(v * v - 300.0 * 300.0) : -5;
+    r.shots.push_back(s);
+  }
+  r.highest_stopped = 290;
+  r.lowest_perforated = 310;
+  fit_lambert_jonas(r);
+  ASSERT_TRUE(r.fitted);
+  EXPECT_NEAR(r.fit_vbl, 300, 0.01);  // the search grid is 0.01 m/s
+  EXPECT_NEAR(r.fit_a, 0.8, 1e-3);
 }
 
 }  // namespace

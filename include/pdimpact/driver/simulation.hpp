@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pdimpact/contact/rigid_impactor.hpp"
+#include "pdimpact/contact/shot_outcome.hpp"
 #include "pdimpact/core/phase_timer.hpp"
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/geometry/node_set.hpp"
@@ -29,6 +30,7 @@ struct OutputSettings {
   std::vector<std::string> fields;
   int history_interval = 10;
   double progress_interval = 5.0;  // wall seconds
+  bool stop_when_decided = true;   // end a shot at perforation or rebound
 };
 
 struct RunSummary {
@@ -39,6 +41,12 @@ struct RunSummary {
   double strain_energy = 0;
   std::int64_t broken_bonds = 0;
   double max_damage = 0;
+  // With an impactor:
+  Outcome outcome = Outcome::Undecided;
+  double impact_velocity = 0;    // along the flight axis [m/s]
+  double residual_velocity = 0;  // along the flight axis; < 0 rebound [m/s]
+  double absorbed_energy = 0;    // impactor kinetic energy lost [J]
+  double peak_force = 0;         // [N]
 };
 
 class Simulation {

@@ -65,6 +65,9 @@ class Deck {
   const std::string& file() const { return file_; }
   /// The fully defaulted deck as XML.
   std::string to_xml() const;
+  /// A copy with the string parameter at `path` ("Impactor/Velocity") set to `value`,
+  /// validated again.
+  Deck with_value(const std::string& path, const std::string& value, const Schema& schema) const;
 
  private:
   Deck(Teuchos::RCP<Teuchos::ParameterList> list, std::string file)

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Plots of a `pdimpact v50` series: residual against impact velocity with the Lambert-Jonas fit,
+the impactor's velocity history per shot, and a top-view damage map per shot.
+
+usage: plot_v50.py <v50 directory>
+"""
+import csv
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+FT = 0.3048
+
+
+def read_key_values(path):
+    with open(path) as f:
+        return dict(line.split(": ", 1) for line in f.read().splitlines() if ": " in line)
+
+
+def residual_plot(directory, shots, limit):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for outcome, marker in (("perforation", "o"), ("rebound", "s"), ("embedded", "^")):
+        sel = [s for s in shots if s["outcome"] == outcome]
+        if sel:
+            ax.plot([float(s["impact_velocity_ft_s"]) for s in sel],
+                    [float(s["residual_velocity_m_s"]) / FT for s in sel], marker, label=outcome)
+    a, vbl = float(limit["lambert_jonas_a"]), float(limit["lambert_jonas_vbl_m_s"])
+    speeds = np.array([float(s["impact_velocity_m_s"]) for s in shots])
+    if a > 0 and vbl > 0:
+        v = np.linspace(vbl, speeds.max() * 1.05, 200)
+        ax.plot(v / FT, a * np.sqrt(np.maximum(v**2 - vbl**2, 0)) / FT, "k-",
+                label=f"Lambert-Jonas, v_bl = {vbl / FT:.0f} ft/s")
+    v50 = float(limit["v50_m_s"])
+    if v50 > 0:
+        ax.axvline(v50 / FT, color="tab:red", ls="--", label=f"V50 = {v50 / FT:.0f} ft/s")
+    ax.axhline(0, color="gray", lw=0.5)
+    ax.set_xlabel("impact velocity [ft/s]")
+    ax.set_ylabel("residual velocity [ft/s] (< 0: rebound)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "v50_residual.png"), dpi=120)
+    plt.close(fig)
+
+
+def history_plot(directory, shots):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for s in shots:
+        path = os.path.join(directory, s["directory"], "history.csv")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        t = np.array([float(r["time_s"]) for r in rows])
+        v = np.array([[float(r[f"impactor_v{c}_m_s"]) for c in "xyz"] for r in rows])
+        axis = v[0] / np.linalg.norm(v[0])
+        ax.plot(t * 1e6, v @ axis / FT, label=f"{float(s['impact_velocity_ft_s']):.0f} ft/s "
+                f"({s['outcome']})")
+    ax.set_xlabel("time [us]")
+    ax.set_ylabel("impactor velocity along its axis [ft/s]")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "v50_velocity_histories.png"), dpi=120)
+    plt.close(fig)
+
+
+def damage_maps(directory, shots):
+    for s in shots:
+        shot_dir = os.path.join(directory, s["directory"])
+        snaps = sorted(f for f in os.listdir(shot_dir) if f.startswith("snapshot_"))
+        if not snaps or not os.path.exists(os.path.join(shot_dir, "mesh.h5")):
+            continue
+        with h5py.File(os.path.join(shot_dir, "mesh.h5")) as m, \
+                h5py.File(os.path.join(shot_dir, snaps[-1])) as f:
+            if "damage" not in f:
+                continue
+            x = m["coordinates"][...]
+            d = f["damage"][...]
+        # Top view: the largest damage through the thickness at each in-plane position.
+        keys = np.round(x[:, :2], 9)
+        unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+        top = np.zeros(len(unique))
+        np.maximum.at(top, inverse.ravel(), d)
+        fig, ax = plt.subplots(figsize=(5, 4.5))
+        sc = ax.scatter(unique[:, 0] / 0.0254, unique[:, 1] / 0.0254, c=top, s=4, cmap="inferno",
+                        vmin=0, vmax=1, marker="s")
+        fig.colorbar(sc, label="damage (broken bond fraction, max through thickness)")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [in]")
+        ax.set_ylabel("y [in]")
+        ax.set_title(f"{float(s['impact_velocity_ft_s']):.0f} ft/s: {s['outcome']}")
+        fig.tight_layout()
+        fig.savefig(os.path.join(directory, f"damage_{s['directory']}.png"), dpi=120)
+        plt.close(fig)
+
+
+def main():
+    directory = sys.argv[1]
+    with open(os.path.join(directory, "shots.csv")) as f:
+        shots = list(csv.DictReader(f))
+    limit = read_key_values(os.path.join(directory, "v50.txt"))
+    residual_plot(directory, shots, limit)
+    history_plot(directory, shots)
+    damage_maps(directory, shots)
+    print(f"plots written to {directory}/")
+
+
+if __name__ == "__main__":
+    main()
