@@ -76,6 +76,7 @@ RunSummary Simulation::run(std::ostream& log) {
         log << "shot decided at t = " << units::format(time_, units::kTime) << ": "
             << to_string(outcome) << std::endl;
         total_steps_ = step_;  // the remaining output treats this step as the last
+        progress.set_total(total_steps_);
       }
     }
     const bool last = step_ == total_steps_;

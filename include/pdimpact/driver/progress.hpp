@@ -13,6 +13,8 @@ class Progress {
   /// Prints when the interval has passed since the last line, or `force`.
   void update(long step, double time, bool force = false);
   double elapsed() const { return timer_.seconds(); }
+  /// A run that ends early (a decided shot) ends at `total_steps`.
+  void set_total(long total_steps) { total_ = total_steps; }
 
  private:
   std::ostream& out_;
