@@ -15,6 +15,7 @@ add_library(pdimpact_core
   solver/pmb_bond_force.cpp
   contact/rigid_impactor.cpp
   contact/shot_outcome.cpp
+  contact/short_range_forces.cpp
   solver/boundary_conditions.cpp
   solver/integrator.cpp
   output/atomic_file.cpp

@@ -14,6 +14,7 @@ add_executable(pdimpact_unit_tests
   unit/test_laminate.cpp
   unit/test_lamina_calibration.cpp
   unit/test_impactor.cpp
+  unit/test_short_range.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_options(pdimpact_unit_tests PRIVATE -Wall -Wextra)
@@ -34,6 +35,9 @@ add_test(NAME cli_threads_1_vs_2
 add_test(NAME cli_impact_outcomes_and_v50
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/impact_check)
+add_test(NAME cli_threads_1_vs_2_impact
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_impact)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "pdimpact/contact/rigid_impactor.hpp"
+#include "pdimpact/contact/short_range_forces.hpp"
 #include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/geometry/node_set.hpp"
 #include "pdimpact/geometry/region.hpp"
@@ -135,6 +136,7 @@ input::SchemaPtr deck_schema() {
       .sublist("Boundary Conditions", list_of("Boundary conditions by name.", "boundary condition",
                                               boundary_condition_schema()))
       .optional_sublist("Impactor", impactor_schema())
+      .optional_sublist("Short-Range Forces", short_range_schema())
       .optional_sublist("Ballistic Limit", ballistic_limit_schema())
       .sublist("Solver", solver_schema())
       .sublist("Output", output_schema());

@@ -143,6 +143,7 @@ RunSummary Simulation::run(std::ostream& log) {
          << "\n"
          << "impactor_kinetic_energy_J: " << m.kinetic_energy() << "\n";
   }
+  if (short_range_) text << "short_range_rebuilds: " << short_range_->rebuilds() << "\n";
   for (const auto& [phase, seconds] : timers_.seconds()) {
     std::string key = phase;
     std::replace(key.begin(), key.end(), ' ', '_');

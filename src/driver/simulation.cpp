@@ -117,8 +117,23 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
     impactor_ = read_impactor(root.sublist("Impactor"), max_node_stiffness(bond_data(), n));
     contact_spring = impactor_->contact_stiffness;
   }
+  double short_range_stiffness = 0;
+  if (root.has_sublist("Short-Range Forces")) {
+    ScalarField spacing("pdimpact::node_spacing", n);
+    auto host = Kokkos::create_mirror_view(spacing);
+    auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes_.region);
+    for (int i = 0; i < n; ++i) {
+      const auto& h = regions_[region(i)].spacing;
+      host(i) = std::min({h[0], h[1], h[2]});
+    }
+    Kokkos::deep_copy(spacing, host);
+    short_range_.emplace(read_short_range(root.sublist("Short-Range Forces")), spacing,
+                         properties_.stiffness, nodes_.volume);
+    short_range_stiffness = short_range_->stable_step_stiffness();
+  }
   bond_stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n);
-  stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n, contact_spring);
+  stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n, contact_spring,
+                                          short_range_stiffness);
   if (!std::isfinite(stable_dt_)) {
     solver.fail("Time Step",
                 "no node has a bond, so there is no stable time step; is the horizon "
@@ -177,6 +192,7 @@ void Simulation::compute_forces() {
       }
     }
   });
+  if (short_range_) timers_.time("contact", [&] { short_range_->add_forces(y_, f_); });
   if (impactor_) {
     timers_.time("contact",
                  [&] { apply_contact(*impactor_, y_, v_, nodes_.volume, f_, nodes_.count); });
@@ -246,6 +262,7 @@ std::size_t Simulation::bond_bytes() const {
 std::vector<std::string> Simulation::history_columns() const {
   std::vector<std::string> c = {
       "step", "time_s", "kinetic_energy_J", "strain_energy_J", "total_energy_J", "broken_bonds"};
+  if (short_range_) c.push_back("short_range_energy_J");
   if (impactor_) {
     for (const char* name :
          {"impactor_x_m", "impactor_y_m", "impactor_z_m", "impactor_vx_m_s", "impactor_vy_m_s",
@@ -267,15 +284,17 @@ std::vector<std::string> Simulation::history_columns() const {
 std::vector<double> Simulation::history_row() const {
   const double kinetic = kinetic_energy();
   const double strain = strain_energy();
-  // Total energy counts the impactor's kinetic and the contact energy too.
+  // Total energy counts the impactor's kinetic, the contact and the short-range energy too.
   const double impactor_energy =
       impactor_ ? impactor_->kinetic_energy() + impactor_->contact_energy : 0.0;
+  const double overlap = short_range_energy();
   std::vector<double> row = {static_cast<double>(step_),
                              time_,
                              kinetic,
                              strain,
-                             kinetic + strain + impactor_energy,
+                             kinetic + strain + impactor_energy + overlap,
                              static_cast<double>(broken_bonds())};
+  if (short_range_) row.push_back(overlap);
   if (impactor_) {
     const RigidImpactor& m = *impactor_;
     for (double value :

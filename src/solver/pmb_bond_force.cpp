@@ -102,7 +102,7 @@ std::int64_t broken_bond_count(const BondKernelData& d) {
 }
 
 double stable_time_step(const BondKernelData& d, const ScalarField& density, int count,
-                        double node_spring) {
+                        double node_spring, double extra_per_volume) {
   double dt = std::numeric_limits<double>::infinity();
   Kokkos::parallel_reduce(
       "pdimpact::stable_time_step", NodeRange(0, count),
@@ -114,7 +114,8 @@ double stable_time_step(const BondKernelData& d, const ScalarField& density, int
           sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
         }
         if (sum > 0) {
-          const double dt_i = sqrt_(2.0 * density(i) / (sum + node_spring / d.volume(i)));
+          const double dt_i =
+              sqrt_(2.0 * density(i) / (sum + node_spring / d.volume(i) + extra_per_volume));
           m = dt_i < m ? dt_i : m;
         }
       },

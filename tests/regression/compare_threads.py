@@ -53,10 +53,11 @@ def main():
     exact = [head1.index(c) for c in ("step", "broken_bonds")]
     assert np.array_equal(h1[:, exact], h2[:, exact]), "broken-bond counts differ"
     assert h1[-1, head1.index("broken_bonds")] > 0, "the deck should break bonds"
-    # Each column relative to its own magnitude; reaction components relative to the largest
-    # reaction (a component that is zero in exact arithmetic holds only round-off noise).
+    # Each column relative to its own magnitude; force components relative to the largest force
+    # (a component that is zero in exact arithmetic holds only round-off noise).
     scale = np.max(np.abs(h1), axis=0)
-    reactions = [k for k, c in enumerate(head1) if c.startswith("reaction_")]
+    reactions = [k for k, c in enumerate(head1)
+                 if c.startswith("reaction_") or c.startswith("contact_force_")]
     if reactions:
         scale[reactions] = np.max(scale[reactions])
     scale = scale + 1e-300

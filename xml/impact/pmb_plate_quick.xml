@@ -46,6 +46,8 @@
     <Parameter name="Position" type="string" value="0 0 5.6 mm"/>
     <Parameter name="Velocity" type="string" value="0 0 -60 m/s"/>
   </ParameterList>
+  <!-- Broken material and the plug ahead of the ball repel instead of passing through. -->
+  <ParameterList name="Short-Range Forces"/>
   <ParameterList name="Ballistic Limit">
     <Parameter name="Lower Velocity" type="string" value="20 m/s"/>
     <Parameter name="Upper Velocity" type="string" value="80 m/s"/>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pdimpact/contact/rigid_impactor.hpp"
+#include "pdimpact/contact/short_range_forces.hpp"
 #include "pdimpact/contact/shot_outcome.hpp"
 #include "pdimpact/core/phase_timer.hpp"
 #include "pdimpact/family/bond_list.hpp"
@@ -87,6 +88,8 @@ class Simulation {
   const VectorField& force() const { return f_; }
   /// The rigid impactor, or nullptr when the deck has none.
   const RigidImpactor* impactor() const { return impactor_ ? &*impactor_ : nullptr; }
+  /// Energy of short-range overlaps (0 when the deck has no Short-Range Forces) [J].
+  double short_range_energy() const { return short_range_ ? short_range_->energy(y_) : 0.0; }
   const PhaseTimer& timers() const { return timers_; }
   PhaseTimer& timers() { return timers_; }
   /// Bytes held by node and bond arrays.
@@ -116,6 +119,7 @@ class Simulation {
   std::vector<BoundaryCondition> conditions_;
   OutputSettings output_;
   std::optional<RigidImpactor> impactor_;
+  std::optional<ShortRangeForces> short_range_;
 
   VectorField u_, v_, y_, f_;
   double stable_dt_ = 0;

@@ -51,8 +51,9 @@ std::int64_t broken_bond_count(const BondKernelData& data);
 
 /// Silling-Askari stable step min_i sqrt(2 rho_i / (sum_j V_j c_ij / |xi_ij| + k / V_i)) [s],
 /// before the safety factor; `node_spring` k [N/m] is a contact spring every node may carry.
+/// `extra_per_volume` [N/m^4] is further stiffness per unit volume (short-range forces).
 double stable_time_step(const BondKernelData& data, const ScalarField& density, int count,
-                        double node_spring = 0);
+                        double node_spring = 0, double extra_per_volume = 0);
 
 /// The largest spring stiffness of a node on its bonds, max_i V_i sum_j V_j c_ij / |xi_ij|
 /// [N/m]: the scale of the default contact stiffness.
