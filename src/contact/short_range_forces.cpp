@@ -4,6 +4,31 @@
 #include "pdimpact/solver/pmb_bond_force.hpp"
 
 namespace pdimpact {
+namespace {
+
+/// One pair's geometry and constants: the overlap d_ij - r (> 0 when repelling), the separation
+/// vector e = y_j - y_i, r, d_ij and c_ij.
+struct PairOverlap {
+  double e[3], r, contact, c;
+  double overlap() const { return contact - r; }
+};
+
+struct PairRule {
+  VectorField y;
+  ScalarField spacing, stiffness;
+  double radius, scale;
+
+  KOKKOS_INLINE_FUNCTION PairOverlap operator()(int i, int j) const {
+    PairOverlap p;
+    for (int d = 0; d < 3; ++d) p.e[d] = y(j, d) - y(i, d);
+    p.r = sqrt_(p.e[0] * p.e[0] + p.e[1] * p.e[1] + p.e[2] * p.e[2]);
+    p.contact = radius * (spacing(i) < spacing(j) ? spacing(i) : spacing(j));
+    p.c = scale * bond_stiffness(stiffness(i), stiffness(j));
+    return p;
+  }
+};
+
+}  // namespace
 
 input::SchemaPtr short_range_schema() {
   using namespace input;
@@ -65,27 +90,19 @@ void ShortRangeForces::add_forces(const VectorField& y, const VectorField& force
 
   const auto offsets = pairs_.offsets;
   const auto partners = pairs_.neighbors;
-  const auto k = stiffness_;
   const auto volume = volume_;
-  const double radius = settings_.radius_factor, scale = settings_.stiffness_factor;
+  const PairRule rule{y, spacing_, stiffness_, settings_.radius_factor, settings_.stiffness_factor};
   Kokkos::parallel_for(
       "pdimpact::short_range_forces", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
-        double f0 = 0, f1 = 0, f2 = 0;
+        double f[3] = {0, 0, 0};
         for (auto b = offsets(i); b < offsets(i + 1); ++b) {
           const int j = partners(b);
-          const double e0 = y(j, 0) - y(i, 0), e1 = y(j, 1) - y(i, 1), e2 = y(j, 2) - y(i, 2);
-          const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
-          const double contact = radius * (h(i) < h(j) ? h(i) : h(j));
-          if (r >= contact || !(r > 0)) continue;
-          const double c = scale * bond_stiffness(k(i), k(j));
-          const double push = c * (contact - r) / contact * volume(j) / r;
-          f0 -= push * e0;
-          f1 -= push * e1;
-          f2 -= push * e2;
+          const PairOverlap p = rule(i, j);
+          if (!(p.overlap() > 0) || !(p.r > 0)) continue;
+          const double push = p.c * p.overlap() / p.contact * volume(j) / p.r;
+          for (int d = 0; d < 3; ++d) f[d] -= push * p.e[d];
         }
-        force(i, 0) += f0;
-        force(i, 1) += f1;
-        force(i, 2) += f2;
+        for (int d = 0; d < 3; ++d) force(i, d) += f[d];
       });
 }
 
@@ -93,23 +110,18 @@ double ShortRangeForces::energy(const VectorField& y) const {
   if (rebuilds_ == 0) return 0;
   const auto offsets = pairs_.offsets;
   const auto partners = pairs_.neighbors;
-  const auto k = stiffness_;
   const auto volume = volume_;
-  const auto h = spacing_;
-  const double radius = settings_.radius_factor, scale = settings_.stiffness_factor;
+  const PairRule rule{y, spacing_, stiffness_, settings_.radius_factor, settings_.stiffness_factor};
   double e = 0;
   Kokkos::parallel_reduce(
       "pdimpact::short_range_energy", NodeRange(0, static_cast<int>(y.extent(0))),
       KOKKOS_LAMBDA(int i, double& sum) {
         for (auto b = offsets(i); b < offsets(i + 1); ++b) {
-          const int j = partners(b);
-          const double e0 = y(j, 0) - y(i, 0), e1 = y(j, 1) - y(i, 1), e2 = y(j, 2) - y(i, 2);
-          const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
-          const double contact = radius * (h(i) < h(j) ? h(i) : h(j));
-          if (r >= contact) continue;
-          const double c = scale * bond_stiffness(k(i), k(j));
+          const PairOverlap p = rule(i, partners(b));
+          if (!(p.overlap() > 0)) continue;
           // Each pair is listed at both ends: half the pair energy each.
-          sum += 0.25 * c * (contact - r) * (contact - r) / contact * volume(i) * volume(j);
+          sum +=
+              0.25 * p.c * p.overlap() * p.overlap() / p.contact * volume(i) * volume(partners(b));
         }
       },
       e);
