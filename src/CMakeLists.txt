@@ -19,6 +19,7 @@ add_library(pdimpact_core
   solver/boundary_conditions.cpp
   solver/integrator.cpp
   output/atomic_file.cpp
+  output/hdf5_file.cpp
   output/field_writer.cpp
   output/history_writer.cpp
   driver/deck_schema.cpp
@@ -26,6 +27,7 @@ add_library(pdimpact_core
   driver/run.cpp
   driver/progress.cpp
   driver/check_report.cpp
+  driver/checkpoint.cpp
   driver/ballistic_limit.cpp
 )
 target_include_directories(pdimpact_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -21,6 +21,8 @@ const char* kUsage =
     "  v50   deck.xml   shots that bracket the ballistic limit (deck's Ballistic Limit list)\n"
     "  help             print the reference of every deck parameter (Markdown)\n"
     "  --output DIR     write output to DIR instead of the deck's Output/Directory\n"
+    "  --restart FILE   run: go on from a checkpoint.h5 of the same deck (Output/Checkpoint\n"
+    "                   Interval); write the output elsewhere (--output)\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
 /// Plots of a V50 series with the post-processing script, when Python with matplotlib is there.
@@ -34,7 +36,7 @@ int plot_ballistic_limit(const std::string& dir) {
 }
 
 int run_command(const std::string& command, const std::string& deck_file,
-                const std::string& output_directory) {
+                const std::string& output_directory, const std::string& restart) {
   const auto deck = pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema());
   if (command == "v50") {
     std::string dir = output_directory;
@@ -47,6 +49,7 @@ int run_command(const std::string& command, const std::string& deck_file,
   }
   pdimpact::Simulation simulation(deck);
   if (!output_directory.empty()) simulation.set_output_directory(output_directory);
+  if (!restart.empty()) simulation.restore_checkpoint(restart);
   if (command == "check") {
     std::cout << "Deck " << deck_file << " is valid. Fully defaulted deck:\n"
               << deck.to_xml() << "\n";
@@ -78,18 +81,25 @@ int main(int argc, char* argv[]) {
     std::cerr << "pdimpact " << command << ": missing deck file\n" << kUsage;
     return 2;
   }
-  std::string output_directory;
+  std::string output_directory, restart;
   for (int a = 3; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
       output_directory = argv[++a];
+    } else if (!std::strcmp(argv[a], "--restart") && a + 1 < argc && command == "run") {
+      restart = argv[++a];
     } else if (std::strncmp(argv[a], "--kokkos", 8) != 0) {
       std::cerr << "pdimpact " << command << ": unknown option '" << argv[a] << "'\n" << kUsage;
       return 2;
     }
   }
+  if (!restart.empty() && output_directory.empty()) {
+    std::cerr << "pdimpact run --restart: give --output DIR for the continued run, so that the "
+                 "checkpointed run's output stays as it is\n";
+    return 2;
+  }
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {
-    return run_command(command, argv[2], output_directory);
+    return run_command(command, argv[2], output_directory, restart);
   } catch (const pdimpact::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -38,6 +38,9 @@ add_test(NAME cli_impact_outcomes_and_v50
 add_test(NAME cli_threads_1_vs_2_impact
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_impact)
+add_test(NAME cli_checkpoint_restart
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_check)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check

@@ -67,6 +67,9 @@ input::SchemaPtr output_schema() {
       .text("Fields", "Snapshot fields: any of displacement, velocity, force, damage",
             "displacement velocity damage")
       .integer("History Interval", "Steps between history rows", "10", at_least(1))
+      .integer("Checkpoint Interval",
+               "Steps between checkpoints (checkpoint.h5, for `pdimpact run --restart`); 0: none",
+               "0", non_negative())
       .quantity("Progress Interval", units::kTime, "Wall-clock time between progress lines", "5 s",
                 positive());
   return s;

@@ -61,17 +61,17 @@ RunSummary Simulation::run(std::ostream& log) {
   auto due_step = [&](long k) {
     return std::llround(static_cast<double>(k) * total_steps_ / output_.snapshots);
   };
-  std::optional<ShotTracker> shot;
-  const double initial_impactor_energy = impactor_ ? impactor_->kinetic_energy() : 0.0;
-  if (impactor_) shot.emplace(*impactor_, nodes_.x, grid_spacing_);
+  while (snapshots_due < output_.snapshots && due_step(snapshots_due + 1) <= step_) {
+    ++snapshots_due;  // a restarted run keeps the schedule of the run it continues
+  }
   Outcome outcome = Outcome::Undecided;
   if (output_.snapshots > 0) snapshot();
   record();
   while (step_ < total_steps_) {
     step();
-    if (shot) {
-      shot->update(*impactor_);
-      outcome = shot->decide(*impactor_, step_ == total_steps_);
+    if (shot_) {
+      shot_->update(*impactor_);
+      outcome = shot_->decide(*impactor_, step_ == total_steps_);
       if (outcome != Outcome::Undecided && output_.stop_when_decided) {
         log << "shot decided at t = " << units::format(time_, units::kTime) << ": "
             << to_string(outcome) << std::endl;
@@ -81,6 +81,9 @@ RunSummary Simulation::run(std::ostream& log) {
     }
     const bool last = step_ == total_steps_;
     if (step_ % output_.history_interval == 0 || last) record();
+    if (output_.checkpoint_interval > 0 && step_ % output_.checkpoint_interval == 0 && !last) {
+      timers_.time("output", [&] { write_checkpoint(dir + "/checkpoint.h5"); });
+    }
     if (output_.snapshots > 0 && snapshots_due < output_.snapshots &&
         step_ >= due_step(snapshots_due + 1)) {
       while (snapshots_due < output_.snapshots && step_ >= due_step(snapshots_due + 1)) {
@@ -99,12 +102,12 @@ RunSummary Simulation::run(std::ostream& log) {
   s.kinetic_energy = kinetic_energy();
   s.strain_energy = strain_energy();
   s.broken_bonds = broken_bonds();
-  if (shot) {
-    s.outcome = outcome == Outcome::Undecided ? shot->decide(*impactor_, true) : outcome;
-    s.impact_velocity = shot->impact_speed();
-    s.residual_velocity = shot->residual_velocity(*impactor_);
-    s.absorbed_energy = initial_impactor_energy - impactor_->kinetic_energy();
-    s.peak_force = shot->peak_force();
+  if (shot_) {
+    s.outcome = outcome == Outcome::Undecided ? shot_->decide(*impactor_, true) : outcome;
+    s.impact_velocity = shot_->impact_speed();
+    s.residual_velocity = shot_->residual_velocity(*impactor_);
+    s.absorbed_energy = initial_impactor_energy_ - impactor_->kinetic_energy();
+    s.peak_force = shot_->peak_force();
   }
   compute_damage(bond_data(), damage, nodes_.count);
   Kokkos::parallel_reduce(
@@ -135,7 +138,7 @@ RunSummary Simulation::run(std::ostream& log) {
          << "impact_velocity_m_s: " << s.impact_velocity << "\n"
          << "residual_velocity_m_s: " << s.residual_velocity << "\n"
          << "absorbed_energy_J: " << s.absorbed_energy << "\n"
-         << "residual_energy_fraction: " << m.kinetic_energy() / initial_impactor_energy << "\n"
+         << "residual_energy_fraction: " << m.kinetic_energy() / initial_impactor_energy_ << "\n"
          << "peak_contact_force_N: " << s.peak_force << "\n"
          << "impactor_velocity_m_s: " << m.velocity[0] << " " << m.velocity[1] << " "
          << m.velocity[2] << "\n"

@@ -112,6 +112,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   const input::Section solver = root.sublist("Solver");
   safety_factor_ = solver.real("Safety Factor");
   output_.stop_when_decided = solver.boolean("Stop When Decided");
+  output_.checkpoint_interval = out.integer("Checkpoint Interval");
   double contact_spring = 0;
   if (root.has_sublist("Impactor")) {
     impactor_ = read_impactor(root.sublist("Impactor"), max_node_stiffness(bond_data(), n));
@@ -170,6 +171,10 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   }
   apply_constraints(0.0);
   compute_forces();
+  if (impactor_) {
+    shot_.emplace(*impactor_, nodes_.x, grid_spacing_);
+    initial_impactor_energy_ = impactor_->kinetic_energy();
+  }
 }
 
 BondKernelData Simulation::bond_data() const {

@@ -47,6 +47,7 @@ void remove_previous_output(const std::string& directory) {
     const std::string name = entry.path().filename().string();
     const bool ours = name.rfind("snapshot_", 0) == 0 || name == "mesh.h5" ||
                       name == "fields.xdmf" || name == "history.csv" || name == "summary.txt" ||
+                      name == "checkpoint.h5" ||
                       (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0);
     if (ours && entry.is_regular_file()) std::filesystem::remove(entry.path(), ec);
   }

@@ -1,63 +1,13 @@
 #include "pdimpact/output/field_writer.hpp"
 
-#include <hdf5.h>
-
 #include <cstdio>
 #include <sstream>
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/output/atomic_file.hpp"
+#include "pdimpact/output/hdf5_file.hpp"
 
 namespace pdimpact::output {
-namespace {
-
-/// One HDF5 file open for writing; closes on scope exit, and close() reports failure.
-class H5File {
- public:
-  explicit H5File(const std::string& path) : path_(path) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, once
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id_ < 0) throw RunError("cannot create HDF5 file " + path);
-  }
-  ~H5File() {
-    if (id_ >= 0) H5Fclose(id_);
-  }
-  H5File(const H5File&) = delete;
-  H5File& operator=(const H5File&) = delete;
-
-  void dataset(const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols) {
-    const hsize_t dims[2] = {rows, cols};
-    const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-    const hid_t set =
-        H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-    if (set >= 0) H5Dclose(set);
-    H5Sclose(space);
-    if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
-  }
-
-  void attribute(const std::string& name, double value) {
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t attr =
-        H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t status = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-    if (attr >= 0) H5Aclose(attr);
-    H5Sclose(space);
-    if (status < 0) throw RunError("cannot write attribute " + name + " to " + path_);
-  }
-
-  void close() {
-    const herr_t status = H5Fclose(id_);
-    id_ = -1;
-    if (status < 0) throw RunError("cannot close HDF5 file " + path_);
-  }
-
- private:
-  std::string path_;
-  hid_t id_ = -1;
-};
-
-}  // namespace
 
 FieldWriter::FieldWriter(std::string directory, const VectorField& x, const ScalarField& volume,
                          const IndexField& material, const IndexField& region)
@@ -68,7 +18,7 @@ FieldWriter::FieldWriter(std::string directory, const VectorField& x, const Scal
   auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), material);
   auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), region);
   write_atomically(directory_ + "/mesh.h5", [&](const std::string& path) {
-    H5File file(path);
+    H5File file(path, H5File::Mode::Create);
     const hsize_t n = node_count_;
     file.dataset("coordinates", H5T_NATIVE_DOUBLE, hx.data(), n, 3);
     file.dataset("volume", H5T_NATIVE_DOUBLE, hv.data(), n, 1);
@@ -84,7 +34,7 @@ void FieldWriter::write(long step, double time, const std::vector<FieldData>& fi
   const std::string path = directory_ + "/" + name;
   Entry entry{step, time, name, {}};
   write_atomically(path, [&](const std::string& temporary) {
-    H5File file(temporary);
+    H5File file(temporary, H5File::Mode::Create);
     file.attribute("time", time);
     file.attribute("step", static_cast<double>(step));
     for (const auto& f : fields) {

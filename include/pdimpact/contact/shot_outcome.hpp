@@ -26,6 +26,8 @@ class ShotTracker {
 
   double impact_speed() const { return impact_speed_; }
   double peak_force() const { return peak_force_; }
+  /// A restarted run goes on with the peak force of the run it continues.
+  void restore_peak_force(double f) { peak_force_ = f; }
   /// Velocity along the flight axis: > 0 forward (perforation), < 0 back (rebound).
   double residual_velocity(const RigidImpactor& impactor) const;
 

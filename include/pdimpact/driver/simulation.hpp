@@ -32,6 +32,7 @@ struct OutputSettings {
   int history_interval = 10;
   double progress_interval = 5.0;  // wall seconds
   bool stop_when_decided = true;   // end a shot at perforation or rebound
+  int checkpoint_interval = 0;     // steps between checkpoints; 0: none
 };
 
 struct RunSummary {
@@ -60,6 +61,12 @@ class Simulation {
   /// Runs to the end, writing fields, histories and the summary; progress goes to `log`.
   RunSummary run(std::ostream& log);
   void set_output_directory(const std::string& directory) { output_.directory = directory; }
+
+  /// Writes the state a run needs to go on (fields, broken bonds, impactor, time) to `path`.
+  void write_checkpoint(const std::string& path) const;
+  /// Continues from a checkpoint written by the same deck; the run then goes on from its step
+  /// and gives the same results as one that never stopped.
+  void restore_checkpoint(const std::string& path);
 
   // Stepping, for tests and benchmarks. The constructor leaves the state at t = 0 with forces
   // evaluated.
@@ -119,6 +126,8 @@ class Simulation {
   std::vector<BoundaryCondition> conditions_;
   OutputSettings output_;
   std::optional<RigidImpactor> impactor_;
+  std::optional<ShotTracker> shot_;  // with an impactor
+  double initial_impactor_energy_ = 0;
   std::optional<ShortRangeForces> short_range_;
 
   VectorField u_, v_, y_, f_;

@@ -1,0 +1,33 @@
+#pragma once
+// A small RAII wrapper over the HDF5 C API for the flat files pdimpact writes and reads: named
+// datasets (1-D or N x k) and scalar attributes on the root group. Every failure is a RunError
+// naming the file and the dataset.
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace pdimpact::output {
+
+class H5File {
+ public:
+  enum class Mode { Create, Read };
+  H5File(const std::string& path, Mode mode);
+  ~H5File();
+  H5File(const H5File&) = delete;
+  H5File& operator=(const H5File&) = delete;
+
+  void dataset(const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols);
+  void attribute(const std::string& name, double value);
+  /// Reads a dataset into `data` (rows x cols elements of `type`); the shape must match.
+  void read(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols) const;
+  double read_attribute(const std::string& name) const;
+  /// Closes the file, reporting a failure (the destructor cannot).
+  void close();
+
+ private:
+  std::string path_;
+  hid_t id_ = -1;
+};
+
+}  // namespace pdimpact::output

@@ -1,0 +1,76 @@
+#include "pdimpact/output/hdf5_file.hpp"
+
+#include "pdimpact/core/error.hpp"
+
+namespace pdimpact::output {
+
+H5File::H5File(const std::string& path, Mode mode) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, once
+  id_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
+                             : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id_ < 0) {
+    throw RunError(std::string(mode == Mode::Create ? "cannot create" : "cannot open") +
+                   " HDF5 file " + path);
+  }
+}
+
+H5File::~H5File() {
+  if (id_ >= 0) H5Fclose(id_);
+}
+
+void H5File::dataset(const std::string& name, hid_t type, const void* data, hsize_t rows,
+                     hsize_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+  const hid_t set =
+      H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (set >= 0) H5Dclose(set);
+  H5Sclose(space);
+  if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
+}
+
+void H5File::attribute(const std::string& name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr =
+      H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  if (status < 0) throw RunError("cannot write attribute " + name + " to " + path_);
+}
+
+void H5File::read(const std::string& name, hid_t type, void* data, hsize_t rows,
+                  hsize_t cols) const {
+  const hid_t set = H5Dopen2(id_, name.c_str(), H5P_DEFAULT);
+  if (set < 0) throw RunError(path_ + " has no dataset /" + name);
+  const hid_t space = H5Dget_space(set);
+  hsize_t dims[2] = {0, 0};
+  const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+  H5Sclose(space);
+  const bool shape_ok =
+      rank == (cols > 1 ? 2 : 1) && dims[0] == rows && (cols <= 1 || dims[1] == cols);
+  const herr_t status =
+      shape_ok ? H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : herr_t(-1);
+  H5Dclose(set);
+  if (!shape_ok) throw RunError(path_ + ": dataset /" + name + " does not fit this model");
+  if (status < 0) throw RunError("cannot read dataset /" + name + " from " + path_);
+}
+
+double H5File::read_attribute(const std::string& name) const {
+  const hid_t attr = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
+  if (attr < 0) throw RunError(path_ + " has no attribute " + name);
+  double value = 0;
+  const herr_t status = H5Aread(attr, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(attr);
+  if (status < 0) throw RunError("cannot read attribute " + name + " from " + path_);
+  return value;
+}
+
+void H5File::close() {
+  const herr_t status = H5Fclose(id_);
+  id_ = -1;
+  if (status < 0) throw RunError("cannot close HDF5 file " + path_);
+}
+
+}  // namespace pdimpact::output
