@@ -1,13 +1,15 @@
 // Lamina bond-constant calibration on the discrete family (issue 3, in progress).
 //
 // 1. The effective stiffness equals the energy of a homogeneous strain summed bond by bond here,
-//    independently of the library's tensor assembly.
-// 2. On layers as thick as the in-plane spacing, the calibration matches E11, E22, nu12, G12,
-//    E33 and G13 of IM7/8552 (Table 1) to 1e-9 with positive micromoduli.
-// 3. At the paper's spacing (dz / dx = 0.0216 / 0.141 = 0.153) it cannot: central interply
-//    bonds that give G13 are so flat that they add about (dx/dz)^2 = 43 times as much in-plane
-//    stiffness, so the in-plane constants go negative. A shear-type interply response is needed;
-//    the test pins this finding down.
+//    independently of the library's tensor assembly (in-layer bonds, dilatation term, the two
+//    vertical interply bonds with their normal and co-rotated shear responses).
+// 2. At the paper's spacing (0.141 in in plane, 0.0216 in per sublaminate, horizon 2.015 dx) the
+//    calibration reproduces E11, E22, nu12, G12, E33, G13 and G23 of IM7/8552 (Table 1) to
+//    round-off, for 0, 90 and +-45 degree layers, with positive bond micromoduli and a positive
+//    definite stiffness. The dilatation constant k comes out negative: it is what lowers C12
+//    below the bond-only value C66 (nu12 = 0.356 is below the 1/3 of a bond-only layer).
+//    nu13 = nu23 = 0 is the model form (C13 = C23 = 0), reported, not fitted.
+// 3. A fibre angle with no lattice bond along it (30 degrees) is refused with a reason.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +23,7 @@ namespace {
 
 const double kMsi = units::parse_scalar("1 Msi", units::kPressure);
 const double kInch = 0.0254;
+constexpr double kPi = 3.14159265358979323846;
 
 LaminaMaterial im7() {
   LaminaMaterial m;
@@ -35,8 +38,7 @@ LaminaMaterial im7() {
 
 TEST(LaminaCalibration, StiffnessIsTheFamilyEnergy) {
   const FamilyGeometry g{1.0, 0.4, 2.015, 0.3};
-  const BondConstants k{5.0, 1.0, 0.7, 0.9, 2.0, 1.5};
-  // A homogeneous strain (tensor) and its Voigt form with engineering shears.
+  const BondConstants k{5.0, 1.0, 0.7, 0.9, 2.0, 1.5, 1.1};
   const double e[3][3] = {{1e-3, 2e-4, -1e-4}, {2e-4, -5e-4, 3e-4}, {-1e-4, 3e-4, 7e-4}};
   const double voigt[6] = {e[0][0], e[1][1], e[2][2], 2 * e[1][2], 2 * e[0][2], 2 * e[0][1]};
   const Matrix6 c = effective_stiffness(g, k);
@@ -44,56 +46,61 @@ TEST(LaminaCalibration, StiffnessIsTheFamilyEnergy) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) w_tensor += 0.5 * voigt[i] * c[i][j] * voigt[j];
 
-  // Bond by bond: W = sum_b c_b eps_b^2 |xi| V / 4 + k theta^2 / 2.
+  // Bond by bond: W = 1/2 sum_b w_b V with w_b = c_b eps_b^2 |xi| / 2, plus k theta^2 / 2.
   const double cf = std::cos(g.fiber_angle), sf = std::sin(g.fiber_angle);
+  const double volume = g.in_plane_spacing * g.in_plane_spacing * g.layer_spacing;
   double w = 0, theta = 0, m = 0;
-  for (int layer = -1; layer <= 1; ++layer)
-    for (int b = -3; b <= 3; ++b)
-      for (int a = -3; a <= 3; ++a) {
-        const double xi[3] = {cf * a + sf * b, -sf * a + cf * b, layer * g.layer_spacing};
-        const double r = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
-        if (r == 0 || r > g.horizon) continue;
-        double strain = 0;
-        for (int p = 0; p < 3; ++p)
-          for (int q = 0; q < 3; ++q) strain += xi[p] * e[p][q] * xi[q] / (r * r);
-        const double n1 = xi[0] / r, n3 = xi[2] / r;
-        const bool in_layer = layer == 0;
-        const double micro = !in_layer                 ? k.interply0 + k.interply2 * n3 * n3
-                             : std::fabs(xi[1]) < 1e-9 ? k.fiber
-                                                       : k.matrix0 + k.matrix2 * n1 * n1;
-        const double volume = g.in_plane_spacing * g.in_plane_spacing * g.layer_spacing;
-        w += 0.25 * micro * strain * strain * r * volume;
-        if (in_layer) {
-          theta += 2 * r * (strain * r) * volume;
-          m += r * r * volume;
-        }
-      }
+  for (int b = -3; b <= 3; ++b)
+    for (int a = -3; a <= 3; ++a) {
+      const double xi[2] = {cf * a + sf * b, -sf * a + cf * b};  // fibre frame, dx = 1
+      const double r = std::hypot(xi[0], xi[1]);
+      if (r == 0 || r > g.horizon) continue;
+      double strain = 0;
+      for (int p = 0; p < 2; ++p)
+        for (int q = 0; q < 2; ++q) strain += xi[p] * e[p][q] * xi[q] / (r * r);
+      const double n1 = xi[0] / r;
+      const double micro = std::fabs(xi[1]) < 1e-9 ? k.fiber : k.matrix0 + k.matrix2 * n1 * n1;
+      w += 0.5 * 0.5 * micro * strain * strain * r * volume;
+      theta += 2 * r * (strain * r) * volume;
+      m += r * r * volume;
+    }
   theta /= m;
   w += 0.5 * k.dilatation * theta * theta;
+  // Up and down bonds: normal strain e33, tangential stretches (g13, g23) = 2 e13, 2 e23.
+  const double dz = g.layer_spacing;
+  for (int side = 0; side < 2; ++side) {
+    const double wn = 0.5 * k.normal * e[2][2] * e[2][2] * dz;
+    const double ws =
+        0.5 * (k.shear13 * 4 * e[0][2] * e[0][2] + k.shear23 * 4 * e[1][2] * e[1][2]) * dz;
+    w += 0.5 * (wn + ws) * volume;
+  }
   EXPECT_NEAR(w_tensor / w, 1.0, 1e-12);
 }
 
-TEST(LaminaCalibration, CubicLayersMatchSixConstants) {
-  for (double angle : {0.0, 0.7853981633974483}) {
-    const FamilyGeometry g{0.141 * kInch, 0.141 * kInch, 2.015 * 0.141 * kInch, angle};
+TEST(LaminaCalibration, PaperSpacingMatchesTheLamina) {
+  for (double degrees : {0.0, 45.0, 90.0, -45.0}) {
+    const FamilyGeometry g{0.141 * kInch, 0.0216 * kInch, 2.015 * 0.141 * kInch,
+                           degrees * kPi / 180};
     const Calibration c = calibrate(g, im7());
-    EXPECT_TRUE(c.converged && c.positive && c.definite) << c.note;
+    ASSERT_TRUE(c.solved && c.positive && c.definite) << degrees << ": " << c.note;
     const auto& a = c.achieved;
     const auto& t = c.target;
     for (double ratio : {a.E11 / t.E11, a.E22 / t.E22, a.nu12 / t.nu12, a.G12 / t.G12,
-                         a.E33 / t.E33, a.G13 / t.G13}) {
-      EXPECT_NEAR(ratio, 1.0, 1e-9);
+                         a.E33 / t.E33, a.G13 / t.G13, a.G23 / t.G23}) {
+      EXPECT_NEAR(ratio, 1.0, 1e-9) << degrees;
     }
-    // What the model form leaves: C13 = C55 fixes nu13, and the square lattice G23.
-    std::printf("angle %.0f deg: nu13 %.3f of target, nu23 %.3f, G23 %.3f\n", angle * 57.29578,
-                a.nu13 / t.nu13, a.nu23 / t.nu23, a.G23 / t.G23);
+    EXPECT_EQ(a.nu13, 0.0);  // model form: no through-thickness Poisson coupling
+    std::printf("%+.0f deg: C_f %.4g, m0 %.4g, m2 %.4g, k %.4g Pa, c_n %.4g, c_s13 %.4g\n", degrees,
+                c.constants.fiber, c.constants.matrix0, c.constants.matrix2, c.constants.dilatation,
+                c.constants.normal, c.constants.shear13);
   }
 }
 
-TEST(LaminaCalibration, PaperSpacingNeedsShearInterplyBonds) {
-  const FamilyGeometry g{0.141 * kInch, 0.0216 * kInch, 2.015 * 0.141 * kInch, 0.0};
+TEST(LaminaCalibration, OffLatticeFibreAngleIsRefused) {
+  const FamilyGeometry g{0.141 * kInch, 0.0216 * kInch, 2.015 * 0.141 * kInch, 30 * kPi / 180};
   const Calibration c = calibrate(g, im7());
-  EXPECT_FALSE(c.positive) << "central interply bonds now suffice: revisit the model note";
+  EXPECT_FALSE(c.solved);
+  EXPECT_NE(c.note.find("multiples of 45 degrees"), std::string::npos) << c.note;
 }
 
 }  // namespace

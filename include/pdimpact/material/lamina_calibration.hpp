@@ -3,24 +3,27 @@
 //
 // The model (reference paper, eq. for T_x^0; DESIGN.md section 5), for a node in a layer whose
 // fibre lies along axis 1 of its frame, axis 3 through the thickness:
-//   fibre bonds    (in the layer, along the fibre):        micromodulus C_f
-//   matrix bonds   (in the layer, at angle phi to it):     C_m(phi) = m0 + m2 cos^2(phi)
-//   interply bonds (to the adjacent node layers):          C_i(psi) = i0 + i2 cos^2(psi),
-//                                                          psi the bond's angle to axis 3
-//   plus k theta on matrix bonds, theta the in-layer dilatation (2/m) sum |xi| e V, whose energy
-//   k theta^2 / 2 breaks the Cauchy relation C12 = C66 of a bond-only model.
-// Interply bonds join adjacent node layers only: the horizon (about 2 dx) is larger than the
-// whole laminate's thickness, and bonds that skip layers would spread one interface's
-// delamination over several.
+//   fibre bonds    (in the layer, along the fibre):     micromodulus C_f
+//   matrix bonds   (in the layer, at angle phi to it):  C_m(phi) = m0 + m2 cos^2(phi), plus
+//                  k theta with theta the in-layer dilatation (2/m) sum |xi| e V, whose energy
+//                  k theta^2 / 2 breaks the Cauchy relation C12 = C66 of a bond-only layer;
+//   interply bonds (to the node directly above and below): a normal response c_n eps and a
+//                  shear response c_s gamma, gamma the bond's tangential stretch in the node's
+//                  co-rotated material frame, with c_s13 along the fibre and c_s23 across it.
+// Why interply bonds join vertically aligned nodes only, with a shear response of their own: at
+// the paper's spacing (dz/dx = 0.0216/0.141 = 0.153) a central (stretch-only) interply bond
+// inclined enough to give G13 adds (dx/dz)^2 = 43 times as much in-plane stiffness, and the
+// in-plane constants would have to be negative (see the test). Vertical bonds touch neither
+// the in-plane stiffness nor each other: C33 = c_n dz V, C55 = c_s13 dz V, C44 = c_s23 dz V.
 //
-// A homogeneous strain E gives each bond the strain n.E.n, so the interior node's energy density
-// is 1/2 E:C:E with C linear in the six constants (C_f, m0, m2, k, i0, i2). calibrate() first
-// solves the six stiffness components C11, C22, C12, C66, C33, C55 exactly (a linear system),
-// then refines by Newton's method so that the engineering constants E11, E22, nu12, G12, E33, G13
-// match. nu13, nu23 and G23 are then what the model form gives: bond-based interply bonds obey
-// C13 = C55, and a square lattice makes G23 = G13 for 0/90 layers.
+// A homogeneous strain E gives each in-layer bond the strain n.E.n, so the interior node's energy
+// density is 1/2 E:C:E with C linear in the constants. calibrate() solves C11, C22, C12, C66 for
+// (C_f, m0, m2, k) so that the in-plane compliance is the lamina's (E11, E22, nu12, G12 exact),
+// and sets c_n, c_s13, c_s23 from E33, G13, G23 (exact). The model form has C13 = C23 = 0:
+// nu13 = nu23 = 0 (no through-thickness Poisson coupling), which calibrate() reports.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "pdimpact/material/lamina.hpp"
 
@@ -37,13 +40,8 @@ struct FamilyGeometry {
 };
 
 struct BondConstants {
-  double fiber = 0, matrix0 = 0, matrix2 = 0, dilatation = 0, interply0 = 0, interply2 = 0;
-  std::array<double, 6> as_array() const {
-    return {fiber, matrix0, matrix2, dilatation, interply0, interply2};
-  }
-  static BondConstants from_array(const std::array<double, 6>& p) {
-    return {p[0], p[1], p[2], p[3], p[4], p[5]};
-  }
+  double fiber = 0, matrix0 = 0, matrix2 = 0, dilatation = 0;  // in-layer [N/m^6], k [Pa]
+  double normal = 0, shear13 = 0, shear23 = 0;                 // interply [N/m^6]
 };
 
 struct EngineeringConstants {
@@ -61,15 +59,16 @@ struct Calibration {
   BondConstants constants;
   EngineeringConstants achieved;
   EngineeringConstants target;
-  bool converged = false;  // Newton matched the six fitted constants to 1e-10
-  bool positive = false;   // every bond's micromodulus and k are positive
-  bool definite = false;   // the effective stiffness is positive definite
-  std::string note;        // why not, when not
+  bool solved = false;    // the family separates the in-plane constants
+  bool positive = false;  // every bond's micromodulus is positive (k may be negative)
+  bool definite = false;  // the effective stiffness is positive definite
+  std::string note;       // why not, when not
 };
 
 Calibration calibrate(const FamilyGeometry& family, const LaminaMaterial& material);
 
-/// Solves a x = b in place (Gaussian elimination with partial pivoting); false when singular.
-bool solve(Matrix6 a, std::array<double, 6>& b);
+/// Solves a x = b (n x n, row-major) by Gaussian elimination with partial pivoting; false when
+/// singular.
+bool solve(std::vector<double> a, std::vector<double>& b);
 
 }  // namespace pdimpact::lamina_model
