@@ -18,6 +18,12 @@ import numpy as np  # noqa: E402
 FT = 0.3048
 
 
+def save(fig, directory, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, name), dpi=120)
+    plt.close(fig)
+
+
 def read_key_values(path):
     with open(path) as f:
         return dict(line.split(": ", 1) for line in f.read().splitlines() if ": " in line)
@@ -43,9 +49,7 @@ def residual_plot(directory, shots, limit):
     ax.set_xlabel("impact velocity [ft/s]")
     ax.set_ylabel("residual velocity [ft/s] (< 0: rebound)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(directory, "v50_residual.png"), dpi=120)
-    plt.close(fig)
+    save(fig, directory, "v50_residual.png")
 
 
 def history_plot(directory, shots):
@@ -64,9 +68,7 @@ def history_plot(directory, shots):
     ax.set_xlabel("time [us]")
     ax.set_ylabel("impactor velocity along its axis [ft/s]")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(directory, "v50_velocity_histories.png"), dpi=120)
-    plt.close(fig)
+    save(fig, directory, "v50_velocity_histories.png")
 
 
 def damage_maps(directory, shots):
@@ -94,9 +96,7 @@ def damage_maps(directory, shots):
         ax.set_xlabel("x [in]")
         ax.set_ylabel("y [in]")
         ax.set_title(f"{float(s['impact_velocity_ft_s']):.0f} ft/s: {s['outcome']}")
-        fig.tight_layout()
-        fig.savefig(os.path.join(directory, f"damage_{s['directory']}.png"), dpi=120)
-        plt.close(fig)
+        save(fig, directory, f"damage_{s['directory']}.png")
 
 
 def main():

@@ -46,4 +46,27 @@ struct CubeDeck {
   input::Deck deck() const { return input::Deck::parse(xml(), "test.xml", *deck_schema()); }
 };
 
+/// A PMB plate in the x-y plane (1 mm grid); `extra` holds further lists (node sets, impactor).
+struct PlateDeck {
+  std::string center = "0 0 0 mm";
+  std::string length = "30 mm", width = "30 mm", thickness = "4 mm";
+  std::string density = "2440 kg/m^3", bulk_modulus = "48 GPa";
+  std::string extra = "";
+  std::string solver = param("Number of Steps", "1", "int");
+
+  std::string xml() const {
+    return list(
+        "pdimpact",
+        list("Discretization", param("Grid Spacing", "1 mm")) +
+            list("Materials",
+                 list("solid", param("Density", density) + param("Bulk Modulus", bulk_modulus))) +
+            list("Regions",
+                 list("plate", param("Material", "solid") + param("Shape", "Plate") +
+                                   param("Center", center) + param("Length", length) +
+                                   param("Width", width) + param("Thickness", thickness))) +
+            extra + list("Solver", solver) + list("Output", param("Snapshots", "0", "int")));
+  }
+  input::Deck deck() const { return input::Deck::parse(xml(), "plate.xml", *deck_schema()); }
+};
+
 }  // namespace pdimpact::test

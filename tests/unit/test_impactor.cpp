@@ -18,26 +18,14 @@ namespace {
 using test::list;
 using test::param;
 
-std::string plate_with_impactor(const std::string& impactor, int steps) {
-  return list(
-      "pdimpact",
-      list("Discretization", param("Grid Spacing", "1 mm")) +
-          list("Materials",
-               list("glass", param("Density", "2440 kg/m^3") + param("Bulk Modulus", "48 GPa"))) +
-          list("Regions", list("plate", param("Material", "glass") + param("Shape", "Plate") +
-                                            param("Center", "0 0 0 mm") + param("Length", "30 mm") +
-                                            param("Width", "30 mm") + param("Thickness", "4 mm"))) +
-          list("Impactor", impactor) +
-          list("Solver", param("Number of Steps", std::to_string(steps), "int")) +
-          list("Output", param("Snapshots", "0", "int")));
-}
-
 TEST(Impactor, SphereOnFreePlateConservesMomentumAndEnergy) {
   // A 5 mm steel ball 0.01 mm above the top node layer (z = 1.5 mm), falling at 2 m/s.
   const std::string ball = param("Shape", "Sphere") + param("Radius", "5 mm") +
                            param("Density", "7850 kg/m^3") + param("Position", "0 0 6.51 mm") +
                            param("Velocity", "0 0 -2 m/s");
-  Simulation sim(input::Deck::parse(plate_with_impactor(ball, 1), "impact.xml", *deck_schema()));
+  test::PlateDeck deck;
+  deck.extra = list("Impactor", ball);
+  Simulation sim(deck.deck());
   const RigidImpactor& imp = *sim.impactor();
   const double e0 =
       sim.kinetic_energy() + sim.strain_energy() + imp.kinetic_energy() + imp.contact_energy;

@@ -12,18 +12,12 @@ using test::list;
 using test::param;
 
 int set_size(const std::string& shape_body) {
-  const std::string xml = list(
-      "pdimpact",
-      list("Discretization", param("Grid Spacing", "1 mm")) +
-          list("Materials",
-               list("m", param("Density", "1000 kg/m^3") + param("Bulk Modulus", "1 GPa"))) +
-          list("Regions", list("plate", param("Material", "m") + param("Shape", "Plate") +
-                                            param("Center", "5 5 1 mm") + param("Length", "10 mm") +
-                                            param("Width", "10 mm") + param("Thickness", "2 mm"))) +
-          list("Node Sets", list("s", shape_body)) +
-          list("Solver", param("Number of Steps", "1", "int")) +
-          list("Output", param("Snapshots", "0", "int")));
-  Simulation sim(input::Deck::parse(xml, "sets.xml", *deck_schema()));
+  test::PlateDeck plate;
+  plate.center = "5 5 1 mm";
+  plate.length = plate.width = "10 mm";
+  plate.thickness = "2 mm";
+  plate.extra = list("Node Sets", list("s", shape_body));
+  Simulation sim(plate.deck());
   return sim.node_sets().front().size();
 }
 
