@@ -102,10 +102,9 @@ void Simulation::print_check(std::ostream& os) const {
                            m.velocity[2] * m.velocity[2]),
                  units::kVelocity)
        << ", kinetic energy " << format(m.kinetic_energy(), units::kEnergy) << "\n"
-       << "    contact stiffness " << format(m.contact_stiffness, units::kStiffness)
-       << " per node (largest node bond stiffness "
-       << format(max_node_stiffness(bond_data(), n), units::kStiffness) << "), friction "
-       << m.friction << "\n"
+       << "    contact stiffness " << m.contact_stiffness
+       << " N/m per node (largest node bond stiffness " << max_node_stiffness(bond_data(), n)
+       << " N/m), friction " << m.friction << "\n"
        << "    stable step without contact " << format(bond_stable_dt_, units::kTime) << "\n";
   }
   os << "  stable time step:      " << format(stable_dt_, units::kTime)
