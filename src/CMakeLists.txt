@@ -12,7 +12,9 @@ add_library(pdimpact_core
   material/lamina.cpp
   material/laminate_definition.cpp
   material/lamina_calibration.cpp
+  material/lamina_model.cpp
   solver/pmb_bond_force.cpp
+  solver/lamina_forces.cpp
   contact/rigid_impactor.cpp
   contact/shot_outcome.cpp
   contact/short_range_forces.cpp

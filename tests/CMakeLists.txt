@@ -15,8 +15,10 @@ add_executable(pdimpact_unit_tests
   unit/test_lamina_calibration.cpp
   unit/test_impactor.cpp
   unit/test_short_range.cpp
+  unit/test_lamina_model.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
+target_compile_definitions(pdimpact_unit_tests PRIVATE PDIMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(pdimpact_unit_tests PRIVATE -Wall -Wextra)
 include(GoogleTest)
 gtest_discover_tests(pdimpact_unit_tests

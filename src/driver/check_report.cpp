@@ -103,7 +103,7 @@ void Simulation::print_check(std::ostream& os) const {
                  units::kVelocity)
        << ", kinetic energy " << format(m.kinetic_energy(), units::kEnergy) << "\n"
        << "    contact stiffness " << m.contact_stiffness
-       << " N/m per node (largest node bond stiffness " << max_node_stiffness(bond_data(), n)
+       << " N/m per node (largest node bond stiffness " << node_stiffness()
        << " N/m), friction " << m.friction << "\n"
        << "    stable step without contact " << format(bond_stable_dt_, units::kTime) << "\n";
   }

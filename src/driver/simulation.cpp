@@ -6,6 +6,7 @@
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/solver/integrator.hpp"
+#include "pdimpact/solver/lamina_forces.hpp"
 
 namespace pdimpact {
 
@@ -58,11 +59,11 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
     for (const auto& lamina : laminae_) {
       if (r.text("Material") == lamina.name) {
         r.fail("Material", "'" + lamina.name +
-                               "' is a Lamina material, used through Laminates; the laminate "
-                               "bond model is not available yet, so regions need a PMB material");
+                               "' is a Lamina material: use it through a laminate, in a region "
+                               "with Shape = Laminate");
       }
     }
-    regions_.push_back(read_region(r, pmb_names, grid_spacing_));
+    regions_.push_back(read_region(r, pmb_names, laminates_, grid_spacing_));
     for (int d = 0; d < 3; ++d) {
       if (!(horizon_ > regions_.back().spacing[d])) {
         std::ostringstream os;
@@ -75,9 +76,20 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
       }
     }
   }
+  bool any_laminate = false, any_pmb = false;
+  for (const auto& r : regions_) (r.laminate >= 0 ? any_laminate : any_pmb) = true;
+  if (any_laminate && any_pmb) {
+    regions.fail("", "PMB and Laminate regions in one deck are not supported yet");
+  }
   nodes_ = generate_nodes(regions_, file_);
   bonds_ = build_bond_list(nodes_.x, horizon_);
-  properties_ = assign_properties(nodes_, bonds_, materials_, regions_, horizon_);
+  if (any_laminate) {
+    lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
+    bonds_ = lamina_->bonds;
+    properties_ = lamina_properties(nodes_, *lamina_, laminae_, regions_);
+  } else {
+    properties_ = assign_properties(nodes_, bonds_, materials_, regions_, horizon_);
+  }
 
   const input::Section sets = root.sublist("Node Sets");
   const double tolerance = 1e-6 * grid_spacing_;
@@ -115,7 +127,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   output_.checkpoint_interval = out.integer("Checkpoint Interval");
   double contact_spring = 0;
   if (root.has_sublist("Impactor")) {
-    impactor_ = read_impactor(root.sublist("Impactor"), max_node_stiffness(bond_data(), n));
+    impactor_ = read_impactor(root.sublist("Impactor"), node_stiffness());
     contact_spring = impactor_->contact_stiffness;
   }
   double short_range_stiffness = 0;
@@ -132,9 +144,8 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
                          properties_.stiffness, nodes_.volume);
     short_range_stiffness = short_range_->stable_step_stiffness();
   }
-  bond_stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n);
-  stable_dt_ = pdimpact::stable_time_step(bond_data(), properties_.density, n, contact_spring,
-                                          short_range_stiffness);
+  bond_stable_dt_ = stable_step(0, 0);
+  stable_dt_ = stable_step(contact_spring, short_range_stiffness);
   if (!std::isfinite(stable_dt_)) {
     solver.fail("Time Step",
                 "no node has a bond, so there is no stable time step; is the horizon "
@@ -189,7 +200,13 @@ BondKernelData Simulation::bond_data() const {
 }
 
 void Simulation::compute_forces() {
-  timers_.time("bond forces", [&] { compute_bond_forces(bond_data(), f_, nodes_.count); });
+  timers_.time("bond forces", [&] {
+    if (lamina_) {
+      compute_lamina_forces(*lamina_, nodes_.x, y_, nodes_.volume, f_, nodes_.count);
+    } else {
+      compute_bond_forces(bond_data(), f_, nodes_.count);
+    }
+  });
   timers_.time("boundary conditions", [&] {
     for (const auto& bc : conditions_) {
       if (bc.type == BoundaryCondition::Type::BodyForce) {
@@ -239,7 +256,22 @@ double Simulation::kinetic_energy() const {
   return pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.count);
 }
 
+double Simulation::stable_step(double node_spring, double extra_per_volume) const {
+  if (lamina_) {
+    return lamina_stable_time_step(*lamina_, properties_.density, nodes_.volume, nodes_.count,
+                                   node_spring, extra_per_volume);
+  }
+  return pdimpact::stable_time_step(bond_data(), properties_.density, nodes_.count, node_spring,
+                                    extra_per_volume);
+}
+
+double Simulation::node_stiffness() const {
+  return lamina_ ? lamina_max_node_stiffness(*lamina_, nodes_.volume, nodes_.count)
+                 : max_node_stiffness(bond_data(), nodes_.count);
+}
+
 double Simulation::strain_energy() const {
+  if (lamina_) return lamina_strain_energy(*lamina_, nodes_.x, y_, nodes_.volume, nodes_.count);
   return total_strain_energy(bond_data(), nodes_.count);
 }
 

@@ -1,5 +1,6 @@
 #include "pdimpact/geometry/region.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -25,9 +26,21 @@ input::SchemaPtr region_schema() {
       .quantity("Thickness", kLength, "Extent along z", "", positive(), true)
       .integer("Layers", "Node layers through the thickness; 0 takes thickness / grid spacing", "0",
                non_negative());
+  auto laminate = std::make_shared<Schema>(
+      "A laminate plate in the x-y plane: grid spacing in plane, and through the thickness "
+      "(z, top down) the laminate's sublaminates with `Layers Per Sublaminate` node layers each; "
+      "each node carries its layer's fibre angle.");
+  laminate->vector("Center", kLength, 3, "Centre of the plate", "0 0 0 m")
+      .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
+                positive(), true)
+      .quantity("Width", kLength, "Extent along y; a whole number of grid spacings", "", positive(),
+                true)
+      .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
+      .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1));
   auto region = std::make_shared<Schema>("One block of nodes of one material.");
-  region->text("Material", "Name of the material (a sublist of Materials)", "", true)
-      .variant("Shape", "Lattice generator", {{"Box", box}, {"Plate", plate}}, "Box");
+  region->text("Material", "Name of the material (a sublist of Materials); Box and Plate only", "")
+      .variant("Shape", "Lattice generator",
+               {{"Box", box}, {"Plate", plate}, {"Laminate", laminate}}, "Box");
   return region;
 }
 
@@ -48,13 +61,40 @@ int whole_count(const input::Section& s, const std::string& name, double extent,
 }  // namespace
 
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
-                   double grid_spacing) {
+                   const std::vector<LaminateDefinition>& laminates, double grid_spacing) {
   Region r;
   r.name = s.name();
+  const std::string shape = s.text("Shape");
+  if (shape == "Laminate") {
+    if (!s.text("Material").empty()) s.fail("Material", "a Laminate region takes its laminate's material");
+    std::vector<std::string> names;
+    for (const auto& l : laminates) names.push_back(l.name);
+    r.laminate = s.resolve("Laminate", names, "laminate");
+    const LaminateDefinition& l = laminates[r.laminate];
+    r.material = l.material;
+    const int per = s.integer("Layers Per Sublaminate");
+    double thickness = 0;
+    for (const auto& sub : l.sublaminates) {
+      for (int k = 0; k < per; ++k) {
+        r.layer_thickness.push_back(sub.thickness / per);
+        r.layer_angle.push_back(sub.angle);
+      }
+      thickness += sub.thickness;
+    }
+    const auto center = s.vector3("Center", units::kLength);
+    const double length = s.quantity("Length", units::kLength), width = s.quantity("Width", units::kLength);
+    r.lower = {center[0] - 0.5 * length, center[1] - 0.5 * width, center[2] - 0.5 * thickness};
+    r.counts = {whole_count(s, "Length", length, grid_spacing), whole_count(s, "Width", width, grid_spacing),
+                static_cast<int>(r.layer_thickness.size())};
+    r.spacing = {length / r.counts[0], width / r.counts[1],
+                 *std::min_element(r.layer_thickness.begin(), r.layer_thickness.end())};
+    return r;
+  }
+  if (s.text("Material").empty()) s.fail("Material", "missing required parameter (string): the region's material");
   r.material = s.resolve("Material", material_names, "material");
   std::array<double, 3> extent{};
   std::array<double, 3> lower{};
-  if (s.text("Shape") == "Box") {
+  if (shape == "Box") {
     lower = s.vector3("Lower Corner", units::kLength);
     const auto upper = s.vector3("Upper Corner", units::kLength);
     for (int d = 0; d < 3; ++d) {
@@ -86,9 +126,8 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
       bool overlap = true;
       for (int d = 0; d < 3; ++d) {
         const double lo = std::max(regions[a].lower[d], regions[b].lower[d]);
-        const double hi =
-            std::min(regions[a].lower[d] + regions[a].counts[d] * regions[a].spacing[d],
-                     regions[b].lower[d] + regions[b].counts[d] * regions[b].spacing[d]);
+        const double hi = std::min(regions[a].lower[d] + regions[a].extent(d),
+                                   regions[b].lower[d] + regions[b].extent(d));
         overlap = overlap && hi > lo + 1e-12;
       }
       if (overlap) {
@@ -106,24 +145,36 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   nodes.volume = ScalarField("pdimpact::volume", nodes.count);
   nodes.material = IndexField("pdimpact::material", nodes.count);
   nodes.region = IndexField("pdimpact::region", nodes.count);
+  nodes.layer = IndexField("pdimpact::layer", nodes.count);
+  nodes.fiber_angle = ScalarField("pdimpact::fiber_angle", nodes.count);
   auto x = Kokkos::create_mirror_view(nodes.x);
   auto volume = Kokkos::create_mirror_view(nodes.volume);
   auto material = Kokkos::create_mirror_view(nodes.material);
   auto region = Kokkos::create_mirror_view(nodes.region);
+  auto layer = Kokkos::create_mirror_view(nodes.layer);
+  auto angle = Kokkos::create_mirror_view(nodes.fiber_angle);
   int n = 0;
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const Region& g = regions[r];
-    const double cell_volume = g.spacing[0] * g.spacing[1] * g.spacing[2];
+    const bool laminate = g.laminate >= 0;
+    // Node layers: uniform for Box and Plate; a laminate's layers from the top (largest z) down.
+    double z_above = g.lower[2] + g.extent(2);
     // x fastest, z slowest: neighbours in memory are neighbours in space.
     for (int k = 0; k < g.counts[2]; ++k) {
+      const double thickness = laminate ? g.layer_thickness[k] : g.spacing[2];
+      const double z = laminate ? z_above - 0.5 * thickness : g.lower[2] + (k + 0.5) * g.spacing[2];
+      z_above -= thickness;
+      const double cell_volume = g.spacing[0] * g.spacing[1] * thickness;
       for (int j = 0; j < g.counts[1]; ++j) {
         for (int i = 0; i < g.counts[0]; ++i, ++n) {
           x(n, 0) = g.lower[0] + (i + 0.5) * g.spacing[0];
           x(n, 1) = g.lower[1] + (j + 0.5) * g.spacing[1];
-          x(n, 2) = g.lower[2] + (k + 0.5) * g.spacing[2];
+          x(n, 2) = z;
           volume(n) = cell_volume;
           material(n) = g.material;
           region(n) = static_cast<int>(r);
+          layer(n) = laminate ? k : -1;
+          angle(n) = laminate ? g.layer_angle[k] : 0.0;
         }
       }
     }
@@ -132,6 +183,8 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   Kokkos::deep_copy(nodes.volume, volume);
   Kokkos::deep_copy(nodes.material, material);
   Kokkos::deep_copy(nodes.region, region);
+  Kokkos::deep_copy(nodes.layer, layer);
+  Kokkos::deep_copy(nodes.fiber_angle, angle);
   return nodes;
 }
 

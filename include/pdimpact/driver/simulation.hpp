@@ -17,6 +17,7 @@
 #include "pdimpact/geometry/region.hpp"
 #include "pdimpact/input/deck.hpp"
 #include "pdimpact/material/lamina.hpp"
+#include "pdimpact/material/lamina_model.hpp"
 #include "pdimpact/material/laminate_definition.hpp"
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/material/pmb_properties.hpp"
@@ -90,6 +91,7 @@ class Simulation {
   const NodeProperties& properties() const { return properties_; }
   const std::vector<PmbMaterial>& materials() const { return materials_; }
   const std::vector<NodeSet>& node_sets() const { return node_sets_; }
+  const LaminaModel* lamina() const { return lamina_ ? &*lamina_ : nullptr; }
   const VectorField& displacement() const { return u_; }
   const VectorField& velocity() const { return v_; }
   const VectorField& force() const { return f_; }
@@ -108,6 +110,10 @@ class Simulation {
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
   void kick_impactor(double h);
+  /// Stable step of the active bond model with a contact spring and extra stiffness.
+  double stable_step(double node_spring, double extra_per_volume) const;
+  /// Largest spring stiffness of a node on its bonds [N/m] (default contact stiffness).
+  double node_stiffness() const;
   std::vector<double> history_row() const;
   std::vector<std::string> history_columns() const;
 
@@ -129,6 +135,7 @@ class Simulation {
   std::optional<ShotTracker> shot_;  // with an impactor
   double initial_impactor_energy_ = 0;
   std::optional<ShortRangeForces> short_range_;
+  std::optional<LaminaModel> lamina_;  // laminate regions: the lamina bond model
 
   VectorField u_, v_, y_, f_;
   double stable_dt_ = 0;

@@ -9,24 +9,39 @@
 #include "pdimpact/geometry/nodes.hpp"
 #include "pdimpact/input/deck.hpp"
 #include "pdimpact/input/schema.hpp"
+#include "pdimpact/material/laminate_definition.hpp"
 
 namespace pdimpact {
 
 struct Region {
   std::string name;
-  int material = 0;
+  int material = 0;                 // PMB material, or the laminate's lamina when laminate >= 0
+  int laminate = -1;                // a Laminate region: index of its laminate
   std::array<double, 3> lower{};    // [m]
-  std::array<double, 3> spacing{};  // lattice spacing per axis [m]
+  std::array<double, 3> spacing{};  // lattice spacing per axis [m]; z: the thinnest layer
   std::array<int, 3> counts{};      // nodes per axis
+  // Laminate regions, per node layer from the top: thickness and fibre angle.
+  std::vector<double> layer_thickness;
+  std::vector<double> layer_angle;
 
   long long node_count() const { return 1LL * counts[0] * counts[1] * counts[2]; }
+  /// Size along axis d [m].
+  double extent(int d) const {
+    if (d == 2 && laminate >= 0) {
+      double t = 0;
+      for (double layer : layer_thickness) t += layer;
+      return t;
+    }
+    return counts[d] * spacing[d];
+  }
 };
 
 input::SchemaPtr region_schema();
 
-/// Reads one region; `material_names` resolves its material, `grid_spacing` sets the lattice.
+/// Reads one region; `material_names` resolves a PMB material, `laminates` a Laminate region's
+/// stack, `grid_spacing` sets the lattice.
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
-                   double grid_spacing);
+                   const std::vector<LaminateDefinition>& laminates, double grid_spacing);
 
 /// Fills the regions' lattices, in deck order. Throws InputError when two regions overlap.
 Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file);

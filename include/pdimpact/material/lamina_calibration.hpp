@@ -14,7 +14,9 @@
 // the paper's spacing (dz/dx = 0.0216/0.141 = 0.153) a central (stretch-only) interply bond
 // inclined enough to give G13 adds (dx/dz)^2 = 43 times as much in-plane stiffness, and the
 // in-plane constants would have to be negative (see the test). Vertical bonds touch neither
-// the in-plane stiffness nor each other: C33 = c_n dz V, C55 = c_s13 dz V, C44 = c_s23 dz V.
+// the in-plane stiffness nor each other: C33 = c_n dz V, C55 = c_s13 dz V / 4 and
+// C44 = c_s23 dz V / 4 (the co-rotated tangential stretch is the tensor shear strain, half the
+// engineering one; the rotation takes up the other half).
 //
 // A homogeneous strain E gives each in-layer bond the strain n.E.n, so the interior node's energy
 // density is 1/2 E:C:E with C linear in the constants. calibrate() solves C11, C22, C12, C66 for

@@ -1,0 +1,54 @@
+#pragma once
+// The lamina bond model's data, set up from laminate regions: the bond list restricted to the
+// model's families (in-layer bonds, and interply bonds between vertically aligned nodes of
+// adjacent layers), each bond's family and micromodulus, and the per-node constants from the
+// calibration of the node's layer (see lamina_calibration.hpp for the model).
+#include <string>
+#include <vector>
+
+#include "pdimpact/core/types.hpp"
+#include "pdimpact/family/bond_list.hpp"
+#include "pdimpact/geometry/nodes.hpp"
+#include "pdimpact/geometry/region.hpp"
+#include "pdimpact/material/lamina.hpp"
+#include "pdimpact/material/lamina_calibration.hpp"
+#include "pdimpact/material/pmb_properties.hpp"
+
+namespace pdimpact {
+
+enum BondFamily : std::uint8_t { kFiberBond = 1, kMatrixBond = 2, kInterplyBond = 3 };
+
+struct LaminaModel {
+  BondList bonds;                // the model's families only
+  FlagField family;              // per bond: BondFamily
+  ScalarField micromodulus;      // per bond: C_f, C_m(phi), or c_n (mean of the two ends)
+  ScalarField dilatation;        // per node: k [Pa]
+  ScalarField weighted_volume;   // per node: m = sum over in-layer bonds of |xi|^2 V [m^5]
+  ScalarField shear13, shear23;  // per node: interply shear micromoduli along / across the fibre
+  ScalarField fiber_cos, fiber_sin;  // per node: fibre direction in the x-y plane
+  ScalarField softening;             // per node: eps_0 of the matrix softening
+  ScalarField theta;                 // scratch: in-layer dilatation
+  Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace> rotation;  // scratch: R_i, row-major
+
+  struct LayerReport {
+    std::string region;
+    int layer;
+    lamina_model::Calibration calibration;
+  };
+  std::vector<LayerReport> calibrations;  // one per distinct layer geometry, for `check`
+};
+
+/// Per-node density, a stiffness scale (the matrix micromodulus, for short-range forces) and no
+/// PMB critical stretch, for the solver parts shared with PMB.
+NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
+                                 const std::vector<LaminaMaterial>& laminae,
+                                 const std::vector<Region>& regions);
+
+/// Builds the model for the laminate regions. Throws InputError (naming the region) when a
+/// layer cannot be calibrated.
+LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
+                               const std::vector<Region>& regions,
+                               const std::vector<LaminaMaterial>& laminae, double horizon,
+                               const std::string& file);
+
+}  // namespace pdimpact

@@ -1,0 +1,34 @@
+#pragma once
+// The lamina bond model's kernels (model in material/lamina_calibration.hpp):
+//   pass 1, per node: in-layer dilatation theta_i and rotation R_i = polar(F_i), with
+//           F_i = (sum Y (x) xi V)(sum xi (x) xi V)^-1 over the node's intact bonds;
+//   pass 2, per node: force density from
+//     in-layer bonds:  [c eps + 2 |xi| (k_i theta_i / m_i + k_j theta_j / m_j)] e V_j, with the
+//                      matrix micromodulus softened to c / (1 + eps / eps_0) in tension;
+//     interply bonds:  c_n eps e V_j  +  R_ij S gamma V_j, gamma the tangential stretch of the bond
+//                      in the frame R_ij = polar((R_i + R_j) / 2) (the same at both ends: equal
+//                      and opposite forces), S = (S_i + S_j) / 2 the in-plane shear micromoduli
+//                      along / across each node's fibre.
+// Both passes sum each node's own bonds in list order: thread-count independent.
+#include "pdimpact/core/types.hpp"
+#include "pdimpact/material/lamina_model.hpp"
+
+namespace pdimpact {
+
+/// Overwrites `force` with the bond force densities.
+void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
+                           const ScalarField& volume, const VectorField& force, int count);
+/// Strain energy density of each node [J/m^3] (pass 1 must be current: call after forces).
+void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
+                                   const VectorField& y, const ScalarField& volume,
+                                   const ScalarField& energy, int count);
+double lamina_strain_energy(const LaminaModel& model, const VectorField& x, const VectorField& y,
+                            const ScalarField& volume, int count);
+/// Silling-Askari step with each bond's own stiffness and a bound for the dilatation term [s].
+double lamina_stable_time_step(const LaminaModel& model, const ScalarField& density,
+                               const ScalarField& volume, int count, double node_spring,
+                               double extra_per_volume);
+/// max_i V_i sum_j V_j c_ij / |xi_ij| [N/m], the scale of the default contact stiffness.
+double lamina_max_node_stiffness(const LaminaModel& model, const ScalarField& volume, int count);
+
+}  // namespace pdimpact

@@ -1,0 +1,161 @@
+#include "pdimpact/material/lamina_model.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "pdimpact/core/error.hpp"
+
+namespace pdimpact {
+
+namespace {
+template <class T>
+Kokkos::View<T*, MemSpace> device(const std::vector<T>& v, const std::string& label) {
+  Kokkos::View<T*, MemSpace> d(label, v.size());
+  auto h = Kokkos::create_mirror_view(d);
+  for (std::size_t k = 0; k < v.size(); ++k) h(k) = v[k];
+  Kokkos::deep_copy(d, h);
+  return d;
+}
+}  // namespace
+
+NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
+                                 const std::vector<LaminaMaterial>& laminae,
+                                 const std::vector<Region>& regions) {
+  const int n = nodes.count;
+  auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.region);
+  std::vector<double> density(n), stiffness(n), stretch(n, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n; ++i) {
+    density[i] = laminae[regions[region(i)].material].density;
+    stiffness[i] = 0;
+    for (const auto& report : model.calibrations) {
+      if (report.region == regions[region(i)].name && report.calibration.constants.matrix0 > 0) {
+        stiffness[i] = report.calibration.constants.matrix0;
+      }
+    }
+  }
+  NodeProperties p;
+  p.density = device(density, "pdimpact::density");
+  p.stiffness = device(stiffness, "pdimpact::stiffness");
+  p.critical_stretch = device(stretch, "pdimpact::critical_stretch");
+  return p;
+}
+
+LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
+                               const std::vector<Region>& regions,
+                               const std::vector<LaminaMaterial>& laminae, double horizon,
+                               const std::string& file) {
+  const int n = nodes.count;
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.x);
+  auto volume = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.volume);
+  auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.region);
+  auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.layer);
+  auto angle = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.fiber_angle);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), full.offsets);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), full.neighbors);
+  auto inv_length = Kokkos::create_mirror_view_and_copy(HostSpace(), full.inv_length);
+
+  LaminaModel model;
+  // Calibrate each distinct layer geometry (spacing, thickness, fibre angle) once.
+  std::map<std::tuple<int, int>, lamina_model::Calibration> by_layer;
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const Region& g = regions[r];
+    if (g.laminate < 0) continue;
+    if (std::fabs(g.spacing[0] - g.spacing[1]) > 1e-9 * g.spacing[0]) {
+      throw InputError(file, "Regions/" + g.name, "a Laminate region needs equal x and y spacing");
+    }
+    std::map<std::pair<long, long>, lamina_model::Calibration> cache;
+    for (int k = 0; k < g.counts[2]; ++k) {
+      const std::pair<long, long> key{std::lround(g.layer_thickness[k] * 1e12),
+                                      std::lround(g.layer_angle[k] * 1e9)};
+      if (!cache.count(key)) {
+        const lamina_model::FamilyGeometry family{g.spacing[0], g.layer_thickness[k], horizon,
+                                                  g.layer_angle[k]};
+        const auto cal = lamina_model::calibrate(family, laminae[g.material]);
+        if (!cal.solved || !cal.positive || !cal.definite) {
+          throw InputError(file, "Regions/" + g.name,
+                           "layer " + std::to_string(k) + " (fibre " +
+                               std::to_string(g.layer_angle[k] * 180 / 3.14159265358979323846) +
+                               " deg) cannot be calibrated: " + cal.note);
+        }
+        cache[key] = cal;
+        model.calibrations.push_back({g.name, k, cal});
+      }
+      by_layer[{static_cast<int>(r), k}] = cache[key];
+    }
+  }
+
+  std::vector<double> k_node(n, 0), m_node(n, 0), s13(n, 0), s23(n, 0), fc(n, 1), fs(n, 0),
+      eps0(n, 1);
+  for (int i = 0; i < n; ++i) {
+    if (layer(i) < 0) continue;
+    const auto& c = by_layer.at({region(i), layer(i)}).constants;
+    k_node[i] = c.dilatation;
+    s13[i] = c.shear13;
+    s23[i] = c.shear23;
+    fc[i] = std::cos(angle(i));
+    fs[i] = std::sin(angle(i));
+    eps0[i] = laminae[regions[region(i)].material].softening_strain;
+  }
+  // Keep the model's families; classify and give each bond its micromodulus.
+  std::vector<std::int64_t> new_offsets(n + 1, 0);
+  std::vector<int> new_neighbors;
+  std::vector<double> new_inv_length, micro;
+  std::vector<std::uint8_t> family;
+  for (int i = 0; i < n; ++i) {
+    new_offsets[i] = static_cast<std::int64_t>(new_neighbors.size());
+    if (layer(i) < 0) continue;
+    const auto& ci = by_layer.at({region(i), layer(i)}).constants;
+    const double dx = regions[region(i)].spacing[0];
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+      const int j = neighbors(b);
+      if (region(j) != region(i) || layer(j) < 0) continue;
+      const double d[3] = {x(j, 0) - x(i, 0), x(j, 1) - x(i, 1), x(j, 2) - x(i, 2)};
+      const double r = 1.0 / inv_length(b);
+      std::uint8_t f = 0;
+      double c = 0;
+      if (layer(j) == layer(i)) {
+        const double along = (d[0] * fc[i] + d[1] * fs[i]) / r;  // cos(phi)
+        if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
+          f = kFiberBond;
+          c = ci.fiber;
+        } else {
+          f = kMatrixBond;
+          c = ci.matrix0 + ci.matrix2 * along * along;
+        }
+        m_node[i] += r * r * volume(j);
+      } else if (std::abs(layer(j) - layer(i)) == 1 && std::fabs(d[0]) < 1e-6 * dx &&
+                 std::fabs(d[1]) < 1e-6 * dx) {
+        f = kInterplyBond;
+        c = 0.5 * (ci.normal + by_layer.at({region(j), layer(j)}).constants.normal);
+      } else {
+        continue;
+      }
+      new_neighbors.push_back(j);
+      new_inv_length.push_back(inv_length(b));
+      micro.push_back(c);
+      family.push_back(f);
+    }
+  }
+  new_offsets[n] = static_cast<std::int64_t>(new_neighbors.size());
+
+  model.bonds.offsets = device(new_offsets, "pdimpact::lamina_offsets");
+  model.bonds.neighbors = device(new_neighbors, "pdimpact::lamina_neighbors");
+  model.bonds.inv_length = device(new_inv_length, "pdimpact::lamina_inv_length");
+  model.bonds.broken = FlagField("pdimpact::lamina_broken", new_neighbors.size());
+  model.family = device(family, "pdimpact::lamina_family");
+  model.micromodulus = device(micro, "pdimpact::lamina_micromodulus");
+  model.dilatation = device(k_node, "pdimpact::lamina_dilatation");
+  model.weighted_volume = device(m_node, "pdimpact::lamina_weighted_volume");
+  model.shear13 = device(s13, "pdimpact::lamina_shear13");
+  model.shear23 = device(s23, "pdimpact::lamina_shear23");
+  model.fiber_cos = device(fc, "pdimpact::fiber_cos");
+  model.fiber_sin = device(fs, "pdimpact::fiber_sin");
+  model.softening = device(eps0, "pdimpact::lamina_softening");
+  model.theta = ScalarField("pdimpact::lamina_theta", n);
+  model.rotation =
+      Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace>("pdimpact::rotation", n);
+  return model;
+}
+
+}  // namespace pdimpact

@@ -1,0 +1,170 @@
+// The lamina bond model's kernels on a laminate plate at the paper's spacing:
+// 1. Consistency with the calibration: under a small homogeneous strain (all six components) an
+//    interior node stores 1/2 E:C:E with C the calibrated effective stiffness of its layer
+//    (relative 1e-4: the softening and finite-strain terms are O(1e-5) at these strains; measured
+//    1e-7). Stacks of one angle: where adjacent layers differ, an interply bond's shear
+//    micromoduli are the mean of its two ends' (a 0/90 interface is 0.09 % stiffer in shear).
+// 2. Objectivity: a 30 degree rigid rotation plus translation gives forces below 1e-8 of those
+//    of a 1e-3 stretch.
+// 3. Linear momentum of a free, spinning, expanding laminate is conserved to round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "deck_text.hpp"
+#include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/solver/lamina_forces.hpp"
+
+namespace pdimpact {
+namespace {
+
+using test::list;
+using test::param;
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string laminate_deck(const std::string& layup, const std::string& extra = "") {
+  return list(
+      "pdimpact",
+      list("Discretization", param("Grid Spacing", "0.141 in") + param("Horizon", "2.015 dx")) +
+          list("Materials", list("IM7", param("File", std::string(PDIMPACT_SOURCE_DIR) +
+                                                          "/xml/materials/IM7_8552.xml"))) +
+          list("Laminates", list("stack", param("Material", "IM7") + param("Layup", layup) +
+                                              param("Ply Thickness", "0.0216 in") +
+                                              param("Sublaminates", "8", "int"))) +
+          list("Regions",
+               list("panel", param("Shape", "Laminate") + param("Laminate", "stack") +
+                                 param("Length", "2.82 in") + param("Width", "2.82 in"))) +
+          extra + list("Solver", param("Number of Steps", "200", "int")) +
+          list("Output", param("Snapshots", "0", "int")));
+}
+
+template <class Map>
+void deform(const Simulation& sim, Map map) {
+  auto y = Kokkos::create_mirror_view(sim.bond_data().y);
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
+  for (int i = 0; i < sim.nodes().count; ++i) {
+    const auto p = map(std::array<double, 3>{x(i, 0), x(i, 1), x(i, 2)});
+    for (int d = 0; d < 3; ++d) y(i, d) = p[d];
+  }
+  Kokkos::deep_copy(sim.bond_data().y, y);
+}
+
+/// Index of the node nearest the plate's centre in node layer `layer`.
+int centre_node(const Simulation& sim, int layer) {
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
+  auto l = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().layer);
+  int best = -1;
+  double d2 = 1e300;
+  for (int i = 0; i < sim.nodes().count; ++i) {
+    const double r2 = x(i, 0) * x(i, 0) + x(i, 1) * x(i, 1);
+    if (l(i) == layer && r2 < d2) {
+      d2 = r2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+TEST(LaminaModel, InteriorEnergyMatchesCalibratedStiffness) {
+  for (const char* layup : {"[0]8", "[45]8", "[90]8", "[-45]8"}) {
+    Simulation sim(input::Deck::parse(laminate_deck(layup), "laminate.xml", *deck_schema()));
+    const int node = centre_node(sim, 3);
+    const double e[3][3] = {
+        {2e-7, 1e-7, -0.5e-7}, {1e-7, -1.5e-7, 0.8e-7}, {-0.5e-7, 0.8e-7, 1e-7}};
+    deform(sim, [&](std::array<double, 3> p) {
+      std::array<double, 3> q = p;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) q[a] += e[a][b] * p[b];
+      return q;
+    });
+    ScalarField w("w", sim.nodes().count);
+    compute_lamina_energy_density(*sim.lamina(), sim.nodes().x, sim.bond_data().y,
+                                  sim.nodes().volume, w, sim.nodes().count);
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), w);
+    // The node's layer geometry and calibrated constants.
+    const auto& report = sim.lamina()->calibrations;
+    auto angle = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().fiber_angle);
+    const lamina_model::Calibration* cal = nullptr;
+    // Layers of one angle share one calibration; find the one whose layer has this angle.
+    auto layer_of = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().layer);
+    for (const auto& r : report) {
+      for (int i = 0; i < sim.nodes().count; ++i) {
+        if (layer_of(i) == r.layer && std::fabs(angle(i) - angle(node)) < 1e-12)
+          cal = &r.calibration;
+        if (layer_of(i) == r.layer) break;
+      }
+    }
+    ASSERT_NE(cal, nullptr);
+    const lamina_model::FamilyGeometry g{0.141 * 0.0254, 0.0216 * 0.0254, 2.015 * 0.141 * 0.0254,
+                                         angle(node)};
+    // Strain in the fibre frame: rotate the in-plane axes by the fibre angle.
+    const double c = std::cos(angle(node)), s = std::sin(angle(node));
+    const double rot[3][3] = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+    double ef[3][3] = {};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int p = 0; p < 3; ++p)
+          for (int q = 0; q < 3; ++q) ef[a][b] += rot[a][p] * e[p][q] * rot[b][q];
+    const double v[6] = {ef[0][0], ef[1][1], ef[2][2], 2 * ef[1][2], 2 * ef[0][2], 2 * ef[0][1]};
+    const auto stiffness = lamina_model::effective_stiffness(g, cal->constants);
+    double expected = 0;
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) expected += 0.5 * v[a] * stiffness[a][b] * v[b];
+    EXPECT_NEAR(hw(node) / expected, 1.0, 1e-4) << layup;
+    std::printf("%s: W / (E:C:E/2) = %.7f\n", layup, hw(node) / expected);
+  }
+}
+
+TEST(LaminaModel, RigidRotationGivesNoForce) {
+  Simulation sim(
+      input::Deck::parse(laminate_deck("[45/0/-45/90]s"), "laminate.xml", *deck_schema()));
+  auto max_force = [&] {
+    VectorField f("f", sim.nodes().count);
+    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, sim.nodes().volume, f,
+                          sim.nodes().count);
+    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+    double m = 0;
+    for (int i = 0; i < sim.nodes().count; ++i)
+      m = std::max(m, std::sqrt(h(i, 0) * h(i, 0) + h(i, 1) * h(i, 1) + h(i, 2) * h(i, 2)));
+    return m;
+  };
+  deform(sim, [](std::array<double, 3> p) {
+    p[0] *= 1 + 1e-3;
+    return p;
+  });
+  const double reference = max_force();
+  const double angle = kPi / 6;
+  const double axis[3] = {1 / std::sqrt(3.0), -1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+  deform(sim, [&](std::array<double, 3> p) {
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    const double dot = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
+    const double cross[3] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
+                             axis[0] * p[1] - axis[1] * p[0]};
+    std::array<double, 3> q;
+    for (int d = 0; d < 3; ++d) q[d] = p[d] * cs + cross[d] * sn + axis[d] * dot * (1 - cs) + 0.01;
+    return q;
+  });
+  EXPECT_LT(max_force() / reference, 1e-8);
+}
+
+TEST(LaminaModel, MomentumOfFreeLaminate) {
+  const std::string kick =
+      list("Node Sets", list("all", param("Shape", "All"))) +
+      list("Boundary Conditions",
+           list("kick", param("Type", "Initial Velocity") + param("Node Set", "all") +
+                            param("Velocity", "1 -2 3 m/s") +
+                            param("Velocity Gradient", "50 -400 30  400 -20 10  5 60 80 1/s")));
+  Simulation sim(
+      input::Deck::parse(laminate_deck("[45/0/-45/90]s", kick), "laminate.xml", *deck_schema()));
+  const auto p0 = sim.linear_momentum();
+  double scale = 0;
+  for (double c : p0) scale += std::fabs(c);
+  for (int s = 0; s < 200; ++s) sim.step();
+  const auto p1 = sim.linear_momentum();
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(p1[d], p0[d], 1e-12 * scale) << d;
+}
+
+}  // namespace
+}  // namespace pdimpact
