@@ -1,6 +1,7 @@
 // `pdimpact check`: the derived values a user should see before a long run.
 #include <Kokkos_Core.hpp>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <ostream>
 
@@ -22,6 +23,26 @@ void print_lamina(std::ostream& os, const LaminaMaterial& m) {
      << format(m.mode_I_toughness, units::kEnergyPerArea) << ", G_IIc "
      << format(m.mode_II_toughness, units::kEnergyPerArea) << "\n    softening strain eps_0 "
      << m.softening_strain << ", rate time tau " << format(m.rate_time, units::kTime) << "\n";
+}
+
+void print_lamina_calibration(std::ostream& os, const LaminaModel& model) {
+  for (const auto& r : model.calibrations) {
+    const auto& c = r.calibration;
+    const auto& a = c.achieved;
+    const auto& t = c.target;
+    char line[400];
+    std::snprintf(
+        line, sizeof line,
+        "  lamina calibration, region %s layer %d: C_f %.4g, C_m %.4g + %.4g cos^2, k %.4g "
+        "Pa, c_n %.4g, c_s %.4g / %.4g N/m^6\n    achieved / target: E11 %.4f, E22 %.4f, "
+        "nu12 %.4f, G12 %.4f, E33 %.4f, G13 %.4f, G23 %.4f; nu13 %.3f, nu23 %.3f "
+        "(model form: 0)\n",
+        r.region.c_str(), r.layer, c.constants.fiber, c.constants.matrix0, c.constants.matrix2,
+        c.constants.dilatation, c.constants.normal, c.constants.shear13, c.constants.shear23,
+        a.E11 / t.E11, a.E22 / t.E22, a.nu12 / t.nu12, a.G12 / t.G12, a.E33 / t.E33, a.G13 / t.G13,
+        a.G23 / t.G23, a.nu13, a.nu23);
+    os << line;
+  }
 }
 
 }  // namespace
@@ -60,7 +81,10 @@ void Simulation::print_check(std::ostream& os) const {
     os << "  region " << r.name << ": " << r.counts[0] << " x " << r.counts[1] << " x "
        << r.counts[2] << " nodes, spacing " << format(r.spacing[0], units::kLength) << ", "
        << format(r.spacing[1], units::kLength) << ", " << format(r.spacing[2], units::kLength)
-       << ", material " << materials_[r.material].name << "\n";
+       << (r.laminate >= 0
+               ? ", laminate " + laminates_[r.laminate].name + " of " + laminae_[r.material].name
+               : ", material " + materials_[r.material].name)
+       << "\n";
   }
   const double continuum = continuum_family_moment(horizon_);
   for (const auto& m : materials_) {
@@ -70,7 +94,7 @@ void Simulation::print_check(std::ostream& os) const {
        << "    continuum micromodulus c = 18K/(pi delta^4): "
        << format(m.continuum_micromodulus(horizon_), {-5, 1, -2}) << "\n";
     for (const auto& r : regions_) {
-      if (&materials_[r.material] != &m) continue;
+      if (r.laminate >= 0 || &materials_[r.material] != &m) continue;
       os << "    lattice quadrature of region " << r.name << ": sum |xi| V / (pi delta^4) = "
          << lattice_family_moment(r.spacing, horizon_) / continuum << "\n";
     }
@@ -91,6 +115,7 @@ void Simulation::print_check(std::ostream& os) const {
   }
   for (const auto& l : laminae_) print_lamina(os, l);
   for (const auto& l : laminates_) print_laminate_report(os, l, laminae_[l.material]);
+  if (lamina_) print_lamina_calibration(os, *lamina_);
   for (const auto& s : node_sets_) os << "  node set " << s.name << ": " << s.size() << " nodes\n";
   if (impactor_) {
     const RigidImpactor& m = *impactor_;
@@ -103,8 +128,8 @@ void Simulation::print_check(std::ostream& os) const {
                  units::kVelocity)
        << ", kinetic energy " << format(m.kinetic_energy(), units::kEnergy) << "\n"
        << "    contact stiffness " << m.contact_stiffness
-       << " N/m per node (largest node bond stiffness " << node_stiffness()
-       << " N/m), friction " << m.friction << "\n"
+       << " N/m per node (largest node bond stiffness " << node_stiffness() << " N/m), friction "
+       << m.friction << "\n"
        << "    stable step without contact " << format(bond_stable_dt_, units::kTime) << "\n";
   }
   os << "  stable time step:      " << format(stable_dt_, units::kTime)

@@ -100,13 +100,14 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   // Keep the model's families; classify and give each bond its micromodulus.
   std::vector<std::int64_t> new_offsets(n + 1, 0);
   std::vector<int> new_neighbors;
-  std::vector<double> new_inv_length, micro;
+  std::vector<double> new_inv_length, micro, limit_t, limit_c;
   std::vector<std::uint8_t> family;
   for (int i = 0; i < n; ++i) {
     new_offsets[i] = static_cast<std::int64_t>(new_neighbors.size());
     if (layer(i) < 0) continue;
     const auto& ci = by_layer.at({region(i), layer(i)}).constants;
     const double dx = regions[region(i)].spacing[0];
+    const LaminaMaterial& mat = laminae[regions[region(i)].material];
     for (auto b = offsets(i); b < offsets(i + 1); ++b) {
       const int j = neighbors(b);
       if (region(j) != region(i) || layer(j) < 0) continue;
@@ -119,15 +120,28 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
         if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
           f = kFiberBond;
           c = ci.fiber;
+          limit_t.push_back(mat.fiber_tension);
+          limit_c.push_back(mat.fiber_compression);
         } else {
           f = kMatrixBond;
           c = ci.matrix0 + ci.matrix2 * along * along;
+          const bool across = std::fabs(along) < 0.5;  // 90 degrees to the fibre, else 45
+          limit_t.push_back(across ? mat.matrix_tension : 0.5 * mat.matrix_shear);
+          limit_c.push_back(across ? mat.matrix_compression : -0.5 * mat.matrix_shear);
         }
         m_node[i] += r * r * volume(j);
       } else if (std::abs(layer(j) - layer(i)) == 1 && std::fabs(d[0]) < 1e-6 * dx &&
                  std::fabs(d[1]) < 1e-6 * dx) {
         f = kInterplyBond;
-        c = 0.5 * (ci.normal + by_layer.at({region(j), layer(j)}).constants.normal);
+        const auto& cj = by_layer.at({region(j), layer(j)}).constants;
+        c = 0.5 * (ci.normal + cj.normal);
+        // Energy equivalence: one vertical bond per dx^2 of interface; a pair at failure stores
+        // c eps^2 |xi| V_i V_j / 2 (linear response), which must equal G dx^2. The shear
+        // micromodulus is the mean over both ends and both in-plane directions.
+        const double pair = r * volume(i) * volume(j);
+        const double shear = 0.25 * (ci.shear13 + ci.shear23 + cj.shear13 + cj.shear23);
+        limit_t.push_back(std::sqrt(2 * mat.mode_I_toughness * dx * dx / (c * pair)));
+        limit_c.push_back(std::sqrt(2 * mat.mode_II_toughness * dx * dx / (shear * pair)));
       } else {
         continue;
       }
@@ -145,6 +159,8 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.bonds.broken = FlagField("pdimpact::lamina_broken", new_neighbors.size());
   model.family = device(family, "pdimpact::lamina_family");
   model.micromodulus = device(micro, "pdimpact::lamina_micromodulus");
+  model.limit_tension = device(limit_t, "pdimpact::lamina_limit_tension");
+  model.limit_compression = device(limit_c, "pdimpact::lamina_limit_compression");
   model.dilatation = device(k_node, "pdimpact::lamina_dilatation");
   model.weighted_volume = device(m_node, "pdimpact::lamina_weighted_volume");
   model.shear13 = device(s13, "pdimpact::lamina_shear13");

@@ -120,6 +120,11 @@ struct LaminaView {
       const double vj = volume(j);
       double axial;
       if (!interply(b)) {
+        // Irreversible failure; both copies of the bond see the same strain and limits.
+        if (eps > m.limit_tension(b) || eps < m.limit_compression(b)) {
+          m.bonds.broken(b) = 1;
+          continue;
+        }
         const double mj = m.weighted_volume(j);
         axial = in_layer_stiffness(b, i, eps) * eps +
                 2.0 * length * (ki * ti / mi + (mj > 0 ? m.dilatation(j) * m.theta(j) / mj : 0.0));
@@ -127,6 +132,14 @@ struct LaminaView {
         axial = m.micromodulus(b) * eps;
         double rot[9], gamma[3], tau[3];
         interply_shear(i, j, yy, length, rot, gamma, tau);
+        const double limit = m.limit_compression(b);
+        const double slide2 =
+            (gamma[0] * gamma[0] + gamma[1] * gamma[1] + gamma[2] * gamma[2]) / (limit * limit);
+        const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
+        if (open * open + slide2 >= 1.0) {
+          m.bonds.broken(b) = 1;
+          continue;
+        }
         for (int d = 0; d < 3; ++d) {
           f[d] += (rot[3 * d] * tau[0] + rot[3 * d + 1] * tau[1] + rot[3 * d + 2] * tau[2]) * vj;
         }

@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Issue 3 coupon: the 0-degree tension coupon of IM7/8552 (xml/coupons/tension_0.xml) run
+through the CLI. The modulus is the slope of gauge stress (reaction at the held grip over the
+coupon's cross-section) against gauge strain (mean x-displacement difference of the sections at
+-L/4 and +L/4 over their distance) for gauge strains 0.1-0.8 %. Expected E11 = 22.05 Msi
+(Table 1) within 3 %. Also prints the gauge strain at peak stress (failure); the paper's
+e_ft0 = 0.01578.
+
+usage: check_coupon.py <pdimpact> <deck> <output directory>
+"""
+import csv
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+MSI = 6.894757293168361e9
+INCH = 0.0254
+
+
+def main():
+    exe, deck, out = sys.argv[1:4]
+    env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
+    subprocess.run([exe, "run", deck, "--output", out], env=env, check=True,
+                   stdout=subprocess.DEVNULL, timeout=900)
+    x = h5py.File(os.path.join(out, "mesh.h5"))["coordinates"][...]
+    with open(os.path.join(out, "history.csv")) as f:
+        history = {int(float(r["step"])): r for r in csv.DictReader(f)}
+    length = x[:, 0].max() - x[:, 0].min()
+    sections = []
+    for target in (-length / 4, length / 4):
+        column = x[np.argmin(np.abs(x[:, 0] - target)), 0]
+        sections.append(np.abs(x[:, 0] - column) < 1e-9)
+    gauge = x[sections[1], 0][0] - x[sections[0], 0][0]
+    spacing = 0.141 * INCH
+    area = (x[:, 1].max() - x[:, 1].min() + spacing) * (x[:, 2].max() - x[:, 2].min() + 0.0072 * INCH)
+    strain, stress = [], []
+    for name in sorted(f for f in os.listdir(out) if f.startswith("snapshot_")):
+        with h5py.File(os.path.join(out, name)) as f:
+            u = f["displacement"][...]
+            step = int(f.attrs["step"])
+        row = history[min(history, key=lambda k: abs(k - step))]
+        strain.append((u[sections[1], 0].mean() - u[sections[0], 0].mean()) / gauge)
+        stress.append(-float(row["reaction_hold_x_N"]) / area)
+    strain, stress = np.array(strain), np.array(stress)
+    peak = int(np.argmax(stress))
+    fit = (strain > 0.001) & (strain < 0.008) & (np.arange(len(strain)) < peak)
+    modulus = np.polyfit(strain[fit], stress[fit], 1)[0]
+    print(f"E11 = {modulus / MSI:.3f} Msi (Table 1: 22.05), ratio {modulus / (22.05 * MSI):.4f}; "
+          f"peak stress {stress[peak] / 1e6:.0f} MPa at gauge strain {strain[peak]:.5f} "
+          f"(e_ft0 0.01578)")
+    assert abs(modulus / (22.05 * MSI) - 1) < 0.03, "E11 off by more than 3 %"
+    print("1 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
