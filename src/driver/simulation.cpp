@@ -99,6 +99,10 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   const input::Section bcs = root.sublist("Boundary Conditions");
   for (const auto& name : bcs.sublist_names()) {
     conditions_.push_back(read_boundary_condition(bcs.sublist(name), node_sets_));
+    if (conditions_.back().type == BoundaryCondition::Type::NoFailure) {
+      if (!lamina_) bcs.sublist(name).fail("Type", "No Failure applies to laminate regions only");
+      disable_failure(*lamina_, node_sets_[conditions_.back().node_set].nodes, nodes_.count);
+    }
   }
 
   const input::Section out = root.sublist("Output");

@@ -66,7 +66,8 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
   r.name = s.name();
   const std::string shape = s.text("Shape");
   if (shape == "Laminate") {
-    if (!s.text("Material").empty()) s.fail("Material", "a Laminate region takes its laminate's material");
+    if (!s.text("Material").empty())
+      s.fail("Material", "a Laminate region takes its laminate's material");
     std::vector<std::string> names;
     for (const auto& l : laminates) names.push_back(l.name);
     r.laminate = s.resolve("Laminate", names, "laminate");
@@ -82,15 +83,18 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
       thickness += sub.thickness;
     }
     const auto center = s.vector3("Center", units::kLength);
-    const double length = s.quantity("Length", units::kLength), width = s.quantity("Width", units::kLength);
+    const double length = s.quantity("Length", units::kLength),
+                 width = s.quantity("Width", units::kLength);
     r.lower = {center[0] - 0.5 * length, center[1] - 0.5 * width, center[2] - 0.5 * thickness};
-    r.counts = {whole_count(s, "Length", length, grid_spacing), whole_count(s, "Width", width, grid_spacing),
+    r.counts = {whole_count(s, "Length", length, grid_spacing),
+                whole_count(s, "Width", width, grid_spacing),
                 static_cast<int>(r.layer_thickness.size())};
     r.spacing = {length / r.counts[0], width / r.counts[1],
                  *std::min_element(r.layer_thickness.begin(), r.layer_thickness.end())};
     return r;
   }
-  if (s.text("Material").empty()) s.fail("Material", "missing required parameter (string): the region's material");
+  if (s.text("Material").empty())
+    s.fail("Material", "missing required parameter (string): the region's material");
   r.material = s.resolve("Material", material_names, "material");
   std::array<double, 3> extent{};
   std::array<double, 3> lower{};

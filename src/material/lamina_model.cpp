@@ -41,6 +41,28 @@ NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
   return p;
 }
 
+void disable_failure(LaminaModel& model, const IndexField& nodes, int count) {
+  FlagField marked("pdimpact::no_failure", count);
+  Kokkos::parallel_for(
+      "pdimpact::mark_no_failure", NodeRange(0, static_cast<int>(nodes.extent(0))),
+      KOKKOS_LAMBDA(int k) { marked(nodes(k)) = 1; });
+  const auto offsets = model.bonds.offsets;
+  const auto neighbors = model.bonds.neighbors;
+  const auto tension = model.limit_tension;
+  const auto compression = model.limit_compression;
+  const auto family = model.family;
+  const double inf = std::numeric_limits<double>::infinity();
+  Kokkos::parallel_for(
+      "pdimpact::no_failure", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+          if (!marked(i) && !marked(neighbors(b))) continue;
+          tension(b) = inf;
+          // Interply bonds keep their shear limit in the compression slot: make it infinite too.
+          compression(b) = family(b) == kInterplyBond ? inf : -inf;
+        }
+      });
+}
+
 LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
                                const std::vector<Region>& regions,
                                const std::vector<LaminaMaterial>& laminae, double horizon,

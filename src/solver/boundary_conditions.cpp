@@ -35,7 +35,10 @@ input::SchemaPtr boundary_condition_schema() {
                {{"Fixed", fixed},
                 {"Prescribed Velocity", velocity},
                 {"Initial Velocity", initial},
-                {"Body Force", body}},
+                {"Body Force", body},
+                {"No Failure",
+                 std::make_shared<Schema>("Bonds with an end in the set never break (coupon tabs); "
+                                          "laminate regions")}},
                "Fixed");
   return bc;
 }
@@ -82,10 +85,12 @@ BoundaryCondition read_boundary_condition(const input::Section& s,
     const auto g = s.vector("Velocity Gradient", units::kStrainRate, 9);
     for (int k = 0; k < 9; ++k) bc.gradient[k] = g[k];
     bc.origin = s.vector3("Origin", units::kLength);
-  } else {
+  } else if (type == "Body Force") {
     bc.type = BoundaryCondition::Type::BodyForce;
     bc.value = s.vector3("Force Density", units::kForceDensity);
     bc.ramp_time = s.quantity("Ramp Time", units::kTime);
+  } else {
+    bc.type = BoundaryCondition::Type::NoFailure;
   }
   if (node_sets[bc.node_set].size() == 0) {
     s.fail("Node Set", "node set '" + node_sets[bc.node_set].name +

@@ -3,8 +3,8 @@
 through the CLI. The modulus is the slope of gauge stress (reaction at the held grip over the
 coupon's cross-section) against gauge strain (mean x-displacement difference of the sections at
 -L/4 and +L/4 over their distance) for gauge strains 0.1-0.8 %. Expected E11 = 22.05 Msi
-(Table 1) within 3 %. Also prints the gauge strain at peak stress (failure); the paper's
-e_ft0 = 0.01578.
+(Table 1) within 3 %, and failure (the first broken bond, outside the tabs) at the paper's
+e_ft0 = 0.01578 within 3 %.
 
 usage: check_coupon.py <pdimpact> <deck> <output directory>
 """
@@ -36,22 +36,27 @@ def main():
     gauge = x[sections[1], 0][0] - x[sections[0], 0][0]
     spacing = 0.141 * INCH
     area = (x[:, 1].max() - x[:, 1].min() + spacing) * (x[:, 2].max() - x[:, 2].min() + 0.0072 * INCH)
-    strain, stress = [], []
+    strain, stress, intact = [], [], []
     for name in sorted(f for f in os.listdir(out) if f.startswith("snapshot_")):
         with h5py.File(os.path.join(out, name)) as f:
             u = f["displacement"][...]
             step = int(f.attrs["step"])
+            intact.append(f["damage"][...].max() == 0)
         row = history[min(history, key=lambda k: abs(k - step))]
         strain.append((u[sections[1], 0].mean() - u[sections[0], 0].mean()) / gauge)
         stress.append(-float(row["reaction_hold_x_N"]) / area)
-    strain, stress = np.array(strain), np.array(stress)
-    peak = int(np.argmax(stress))
-    fit = (strain > 0.001) & (strain < 0.008) & (np.arange(len(strain)) < peak)
+    strain, stress, intact = np.array(strain), np.array(stress), np.array(intact)
+    last = int(np.nonzero(intact)[0][-1])  # the last snapshot before any bond broke
+    assert last < len(strain) - 1, "the coupon did not fail"
+    fit = (strain > 0.001) & (strain < 0.008) & intact
     modulus = np.polyfit(strain[fit], stress[fit], 1)[0]
+    failure = strain[last]
     print(f"E11 = {modulus / MSI:.3f} Msi (Table 1: 22.05), ratio {modulus / (22.05 * MSI):.4f}; "
-          f"peak stress {stress[peak] / 1e6:.0f} MPa at gauge strain {strain[peak]:.5f} "
-          f"(e_ft0 0.01578)")
+          f"failure between gauge strains {failure:.5f} (stress {stress[last] / 1e6:.0f} MPa) and "
+          f"the next snapshot; e_ft0 = 0.01578, ratio {failure / 0.01578:.4f}")
     assert abs(modulus / (22.05 * MSI) - 1) < 0.03, "E11 off by more than 3 %"
+    # Snapshots come every 0.022 % of strain: the last intact one is within 1.5 % below failure.
+    assert abs(failure / 0.01578 - 1) < 0.03, "failure strain off by more than 3 %"
     print("1 passed, 0 failed")
 
 

@@ -1,6 +1,8 @@
 <!-- 0-degree tension coupon of IM7/8552: 8 plies [0]8 of 0.0072 in, each its own sublaminate,
      5.64 x 1.128 in at the paper's 0.141 in spacing. The left end is held along x, the right
-     end pulled at a constant speed after a short ramp (strain rate about 40/s). -->
+     end pulled at a constant speed after a short ramp (strain rate about 40/s). Tabs over the
+     grips and one horizon beyond them do not fail, as bonded tabs keep a real coupon from
+     failing at its grips (next to a rigid grip the peridynamic strain is higher). -->
 <ParameterList name="pdimpact">
   <Parameter name="Title" type="string" value="0 degree tension coupon, IM7/8552"/>
   <ParameterList name="Discretization">
@@ -38,12 +40,28 @@
       <Parameter name="Lower Corner" type="string" value="2.55 -1 -1 in"/>
       <Parameter name="Upper Corner" type="string" value="2.82 1 1 in"/>
     </ParameterList>
+    <ParameterList name="left tab">
+      <Parameter name="Lower Corner" type="string" value="-2.82 -1 -1 in"/>
+      <Parameter name="Upper Corner" type="string" value="-2.26 1 1 in"/>
+    </ParameterList>
+    <ParameterList name="right tab">
+      <Parameter name="Lower Corner" type="string" value="2.26 -1 -1 in"/>
+      <Parameter name="Upper Corner" type="string" value="2.82 1 1 in"/>
+    </ParameterList>
   </ParameterList>
   <ParameterList name="Boundary Conditions">
     <ParameterList name="hold">
       <Parameter name="Type" type="string" value="Fixed"/>
       <Parameter name="Node Set" type="string" value="left grip"/>
       <Parameter name="Components" type="string" value="x"/>
+    </ParameterList>
+    <ParameterList name="left tab">
+      <Parameter name="Type" type="string" value="No Failure"/>
+      <Parameter name="Node Set" type="string" value="left tab"/>
+    </ParameterList>
+    <ParameterList name="right tab">
+      <Parameter name="Type" type="string" value="No Failure"/>
+      <Parameter name="Node Set" type="string" value="right tab"/>
     </ParameterList>
     <ParameterList name="pull">
       <Parameter name="Type" type="string" value="Prescribed Velocity"/>
@@ -57,7 +75,7 @@
     <Parameter name="End Time" type="string" value="500 us"/>
   </ParameterList>
   <ParameterList name="Output">
-    <Parameter name="Snapshots" type="int" value="50"/>
+    <Parameter name="Snapshots" type="int" value="100"/>
     <Parameter name="History Interval" type="int" value="20"/>
   </ParameterList>
 </ParameterList>

@@ -10,11 +10,11 @@ namespace pdimpact {
 
 struct Nodes {
   int count = 0;
-  VectorField x;        // reference position [m]
-  ScalarField volume;   // [m^3]
-  IndexField material;  // index into the material table (PMB or lamina, by the region's kind)
-  IndexField region;    // index into the region table
-  IndexField layer;     // node layer of a laminate region, counted from its top; -1 elsewhere
+  VectorField x;            // reference position [m]
+  ScalarField volume;       // [m^3]
+  IndexField material;      // index into the material table (PMB or lamina, by the region's kind)
+  IndexField region;        // index into the region table
+  IndexField layer;         // node layer of a laminate region, counted from its top; -1 elsewhere
   ScalarField fiber_angle;  // laminate nodes: the fibre direction in the x-y plane [rad]
 };
 

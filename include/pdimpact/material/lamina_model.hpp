@@ -48,6 +48,9 @@ NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
                                  const std::vector<LaminaMaterial>& laminae,
                                  const std::vector<Region>& regions);
 
+/// Bonds with an end among `nodes` never break (their failure limits become infinite).
+void disable_failure(LaminaModel& model, const IndexField& nodes, int count);
+
 /// Builds the model for the laminate regions. Throws InputError (naming the region) when a
 /// layer cannot be calibrated.
 LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,

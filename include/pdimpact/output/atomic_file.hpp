@@ -18,7 +18,8 @@ void write_text_atomically(const std::string& path, const std::string& text);
 void make_directory(const std::string& path);
 
 /// Removes the files an earlier run wrote into `directory` (snapshots, mesh, index, histories,
-/// summary, checkpoint, partial files), so its stale snapshots cannot mix with a new run's. Other files stay.
+/// summary, checkpoint, partial files), so its stale snapshots cannot mix with a new run's. Other
+/// files stay.
 void remove_previous_output(const std::string& directory);
 
 }  // namespace pdimpact::output

@@ -1,6 +1,7 @@
 #pragma once
 // Boundary conditions on node sets: fixed components, prescribed velocity (ramped or a half-sine
-// pulse), an initial velocity field v = v0 + G (x - origin), and a body force density.
+// pulse), an initial velocity field v = v0 + G (x - origin), a body force density, and no
+// failure (bonds touching the set never break: the tabs of a coupon).
 #include <array>
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@
 namespace pdimpact {
 
 struct BoundaryCondition {
-  enum class Type { Fixed, PrescribedVelocity, InitialVelocity, BodyForce };
+  enum class Type { Fixed, PrescribedVelocity, InitialVelocity, BodyForce, NoFailure };
   enum class Profile { Ramp, HalfSine };
 
   std::string name;
