@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Issue 3 coupon: the 0-degree tension coupon of IM7/8552 (xml/coupons/tension_0.xml) run
-through the CLI. The modulus is the slope of gauge stress (reaction at the held grip over the
+"""Issue 3 coupons: a tension coupon of IM7/8552 (xml/coupons/tension_*.xml) run through the
+CLI. The modulus is the slope of gauge stress (reaction at the held grip over the
 coupon's cross-section) against gauge strain (mean x-displacement difference of the sections at
--L/4 and +L/4 over their distance) for gauge strains 0.1-0.8 %. Expected E11 = 22.05 Msi
-(Table 1) within 3 %, and failure (the first broken bond, outside the tabs) at the paper's
-e_ft0 = 0.01578 within 3 %.
+-L/4 and +L/4 over their distance) below 0.8 of the failure strain. Expected: the modulus
+(E11 = 22.05 Msi for 0 degrees, E22 = 1.355 Msi for 90, Table 1) within 3 %, and failure (the
+first broken bond, outside the tabs) at the failure strain (e_ft0 = 0.01578, e_mt0 = 0.00715)
+within 3 %.
 
-usage: check_coupon.py <pdimpact> <deck> <output directory>
+usage: check_coupon.py <pdimpact> <deck> <output directory> <modulus Msi> <failure strain>
 """
 import csv
 import os
@@ -22,6 +23,7 @@ INCH = 0.0254
 
 def main():
     exe, deck, out = sys.argv[1:4]
+    expected_modulus, expected_failure = float(sys.argv[4]) * MSI, float(sys.argv[5])
     env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
     subprocess.run([exe, "run", deck, "--output", out], env=env, check=True,
                    stdout=subprocess.DEVNULL, timeout=900)
@@ -48,15 +50,15 @@ def main():
     strain, stress, intact = np.array(strain), np.array(stress), np.array(intact)
     last = int(np.nonzero(intact)[0][-1])  # the last snapshot before any bond broke
     assert last < len(strain) - 1, "the coupon did not fail"
-    fit = (strain > 0.001) & (strain < 0.008) & intact
+    fit = (strain > 0.06 * expected_failure) & (strain < 0.8 * expected_failure) & intact
     modulus = np.polyfit(strain[fit], stress[fit], 1)[0]
     failure = strain[last]
-    print(f"E11 = {modulus / MSI:.3f} Msi (Table 1: 22.05), ratio {modulus / (22.05 * MSI):.4f}; "
-          f"failure between gauge strains {failure:.5f} (stress {stress[last] / 1e6:.0f} MPa) and "
-          f"the next snapshot; e_ft0 = 0.01578, ratio {failure / 0.01578:.4f}")
-    assert abs(modulus / (22.05 * MSI) - 1) < 0.03, "E11 off by more than 3 %"
-    # Snapshots come every 0.022 % of strain: the last intact one is within 1.5 % below failure.
-    assert abs(failure / 0.01578 - 1) < 0.03, "failure strain off by more than 3 %"
+    print(f"modulus {modulus / MSI:.4f} Msi, ratio {modulus / expected_modulus:.4f}; failure "
+          f"after gauge strain {failure:.5f} (stress {stress[last] / 1e6:.1f} MPa), ratio "
+          f"{failure / expected_failure:.4f}")
+    assert abs(modulus / expected_modulus - 1) < 0.03, "modulus off by more than 3 %"
+    # 100 snapshots to beyond failure: the last intact one lies within about 1.5 % below it.
+    assert abs(failure / expected_failure - 1) < 0.03, "failure strain off by more than 3 %"
     print("1 passed, 0 failed")
 
 
