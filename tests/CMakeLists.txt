@@ -47,6 +47,10 @@ add_test(NAME cli_coupon_tension_0
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/coupon_0
           22.05 0.01578)
+add_test(NAME cli_coupon_tension_90
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/coupons/tension_90.xml ${CMAKE_CURRENT_BINARY_DIR}/coupon_90
+          1.355 0.00715)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check

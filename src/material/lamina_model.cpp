@@ -180,6 +180,33 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.bonds.inv_length = device(new_inv_length, "pdimpact::lamina_inv_length");
   model.bonds.broken = FlagField("pdimpact::lamina_broken", new_neighbors.size());
   model.family = device(family, "pdimpact::lamina_family");
+  // Surface correction, per family: a node near an edge misses part of its in-layer family;
+  // scale its fibre and matrix bonds by (interior moment / own moment) of that family, with
+  // sum c |xi| V as the moment and the largest moment in the node's layer as the interior one.
+  // A bond takes the mean factor of its two ends, so both copies stay equal.
+  {
+    std::vector<double> moment[2] = {std::vector<double>(n, 0), std::vector<double>(n, 0)};
+    std::map<std::tuple<int, int, int>, double> interior;  // (region, layer, family) -> max
+    for (int i = 0; i < n; ++i) {
+      for (auto b = new_offsets[i]; b < new_offsets[i + 1]; ++b) {
+        if (family[b] == kInterplyBond) continue;
+        moment[family[b] - 1][i] += micro[b] / new_inv_length[b] * volume(new_neighbors[b]);
+      }
+      for (int f = 0; f < 2; ++f) {
+        double& best = interior[{region(i), layer(i), f}];
+        best = std::max(best, moment[f][i]);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      for (auto b = new_offsets[i]; b < new_offsets[i + 1]; ++b) {
+        if (family[b] == kInterplyBond) continue;
+        const int f = family[b] - 1, j = new_neighbors[b];
+        const double gi = interior[{region(i), layer(i), f}] / moment[f][i];
+        const double gj = interior[{region(j), layer(j), f}] / moment[f][j];
+        micro[b] *= 0.5 * (gi + gj);
+      }
+    }
+  }
   model.micromodulus = device(micro, "pdimpact::lamina_micromodulus");
   model.limit_tension = device(limit_t, "pdimpact::lamina_limit_tension");
   model.limit_compression = device(limit_c, "pdimpact::lamina_limit_compression");

@@ -2,7 +2,7 @@
 """Issue 3 coupons: a tension coupon of IM7/8552 (xml/coupons/tension_*.xml) run through the
 CLI. The modulus is the slope of gauge stress (reaction at the held grip over the
 coupon's cross-section) against gauge strain (mean x-displacement difference of the sections at
--L/4 and +L/4 over their distance) below 0.8 of the failure strain. Expected: the modulus
+-L/4 and +L/4 over their distance) below 0.15 of the failure strain (the initial modulus). Expected: the modulus
 (E11 = 22.05 Msi for 0 degrees, E22 = 1.355 Msi for 90, Table 1) within 3 %, and failure (the
 first broken bond, outside the tabs) at the failure strain (e_ft0 = 0.01578, e_mt0 = 0.00715)
 within 3 %.
@@ -50,7 +50,9 @@ def main():
     strain, stress, intact = np.array(strain), np.array(stress), np.array(intact)
     last = int(np.nonzero(intact)[0][-1])  # the last snapshot before any bond broke
     assert last < len(strain) - 1, "the coupon did not fail"
-    fit = (strain > 0.06 * expected_failure) & (strain < 0.8 * expected_failure) & intact
+    # The initial modulus: matrix bonds soften as 1/(1 + eps/eps_0), so the fit stays below
+    # 15 % of the failure strain (under 1 % softening of the matrix at 90 degrees).
+    fit = (strain > 0.02 * expected_failure) & (strain < 0.15 * expected_failure) & intact
     modulus = np.polyfit(strain[fit], stress[fit], 1)[0]
     failure = strain[last]
     print(f"modulus {modulus / MSI:.4f} Msi, ratio {modulus / expected_modulus:.4f}; failure "

@@ -166,5 +166,52 @@ TEST(LaminaModel, MomentumOfFreeLaminate) {
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(p1[d], p0[d], 1e-12 * scale) << d;
 }
 
+TEST(LaminaModel, ForcesAreTheEnergyGradient) {
+  // Central differences of the total strain energy against the kernel's force, at an interior
+  // node of a non-uniformly deformed stack (in-plane deformation: fibre and matrix bonds with
+  // softening and the dilatation term), for each direction; tolerance 1e-5 of the force scale.
+  // Not checked: the interply shear force leaves out the derivative of the co-rotated frame,
+  // so with through-thickness shear the force is not the exact energy gradient (measured: the
+  // out-of-plane component differs by O(1) of a small force) — objective and momentum
+  // conserving, but not variational.
+  Simulation sim(
+      input::Deck::parse(laminate_deck("[90/45/0/-45]s"), "laminate.xml", *deck_schema()));
+  const int node = centre_node(sim, 3);
+  const double e[3][3] = {{2e-4, 1e-4, 0}, {1e-4, -1.5e-4, 0}, {0, 0, 0}};
+  deform(sim, [&](std::array<double, 3> p) {
+    std::array<double, 3> q = p;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) q[a] += e[a][b] * p[b] + 1e-3 * e[a][b] * p[b] * p[0] / 0.01;
+    return q;
+  });
+  const auto& lam = *sim.lamina();
+  auto y = sim.bond_data().y;
+  auto energy = [&] {
+    return lamina_strain_energy(lam, sim.nodes().x, y, sim.nodes().volume, sim.nodes().count);
+  };
+  VectorField f("f", sim.nodes().count);
+  compute_lamina_forces(lam, sim.nodes().x, y, sim.nodes().volume, f, sim.nodes().count);
+  auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
+  const double h = 1e-9;
+  double scale = 0;
+  for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
+  for (int d = 0; d < 3; ++d) {
+    auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
+    const double y0 = hy(node, d);
+    hy(node, d) = y0 + h;
+    Kokkos::deep_copy(y, hy);
+    const double up = energy();
+    hy(node, d) = y0 - h;
+    Kokkos::deep_copy(y, hy);
+    const double down = energy();
+    hy(node, d) = y0;
+    Kokkos::deep_copy(y, hy);
+    const double gradient_force = -(up - down) / (2 * h) / hv(node);
+    std::printf("direction %d: kernel %.6e, -dE/dy %.6e\n", d, hf(node, d), gradient_force);
+    EXPECT_NEAR(hf(node, d), gradient_force, 1e-5 * scale) << d;
+  }
+}
+
 }  // namespace
 }  // namespace pdimpact
