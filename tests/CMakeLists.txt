@@ -51,6 +51,14 @@ add_test(NAME cli_coupon_tension_90
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_90.xml ${CMAKE_CURRENT_BINARY_DIR}/coupon_90
           1.355 0.00715)
+add_test(NAME cli_coupon_tension_quasi_isotropic
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/coupons/tension_quasi_isotropic.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/coupon_qi 8.3575 0.00715 --modulus-only)
+add_test(NAME cli_coupon_tension_plus_minus_45
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/coupons/tension_plus_minus_45.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/coupon_pm45 0.68 0.01944 --modulus-only --shear)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check
