@@ -206,7 +206,7 @@ BondKernelData Simulation::bond_data() const {
 void Simulation::compute_forces() {
   timers_.time("bond forces", [&] {
     if (lamina_) {
-      compute_lamina_forces(*lamina_, nodes_.x, y_, nodes_.volume, f_, nodes_.count);
+      compute_lamina_forces(*lamina_, nodes_.x, y_, v_, nodes_.volume, f_, nodes_.count);
     } else {
       compute_bond_forces(bond_data(), f_, nodes_.count);
     }

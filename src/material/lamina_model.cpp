@@ -108,7 +108,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   }
 
   std::vector<double> k_node(n, 0), m_node(n, 0), s13(n, 0), s23(n, 0), fc(n, 1), fs(n, 0),
-      eps0(n, 1);
+      eps0(n, 1), tau(n, 0);
   for (int i = 0; i < n; ++i) {
     if (layer(i) < 0) continue;
     const auto& c = by_layer.at({region(i), layer(i)}).constants;
@@ -118,6 +118,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     fc[i] = std::cos(angle(i));
     fs[i] = std::sin(angle(i));
     eps0[i] = laminae[regions[region(i)].material].softening_strain;
+    tau[i] = laminae[regions[region(i)].material].rate_time;
   }
   // Keep the model's families; classify and give each bond its micromodulus.
   std::vector<std::int64_t> new_offsets(n + 1, 0);
@@ -217,6 +218,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.fiber_cos = device(fc, "pdimpact::fiber_cos");
   model.fiber_sin = device(fs, "pdimpact::fiber_sin");
   model.softening = device(eps0, "pdimpact::lamina_softening");
+  model.rate_time = device(tau, "pdimpact::lamina_rate_time");
   model.theta = ScalarField("pdimpact::lamina_theta", n);
   model.rotation =
       Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace>("pdimpact::rotation", n);

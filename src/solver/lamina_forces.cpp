@@ -12,6 +12,7 @@ struct LaminaView {
   LaminaModel m;
   VectorField x, y;
   ScalarField volume;
+  VectorField v;  // empty: no rate term (energy evaluation)
 
   KOKKOS_INLINE_FUNCTION bool interply(std::int64_t b) const {
     return m.family(b) == kInterplyBond;
@@ -118,6 +119,14 @@ struct LaminaView {
       const double length = 1.0 / m.bonds.inv_length(b);
       const double eps = r / length - 1.0;
       const double vj = volume(j);
+      // Rate term: tau c eps-dot with the unsoftened micromodulus and tau the mean of the ends.
+      double viscous = 0;
+      if (v.extent(0) > 0) {
+        const double rate = ((v(j, 0) - v(i, 0)) * yy[0] + (v(j, 1) - v(i, 1)) * yy[1] +
+                             (v(j, 2) - v(i, 2)) * yy[2]) /
+                            (r * length);
+        viscous = 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * rate;
+      }
       double axial;
       if (!interply(b)) {
         // Irreversible failure; both copies of the bond see the same strain and limits.
@@ -126,10 +135,10 @@ struct LaminaView {
           continue;
         }
         const double mj = m.weighted_volume(j);
-        axial = in_layer_stiffness(b, i, eps) * eps +
+        axial = in_layer_stiffness(b, i, eps) * eps + viscous +
                 2.0 * length * (ki * ti / mi + (mj > 0 ? m.dilatation(j) * m.theta(j) / mj : 0.0));
       } else {
-        axial = m.micromodulus(b) * eps;
+        axial = m.micromodulus(b) * eps + viscous;
         double rot[9], gamma[3], tau[3];
         interply_shear(i, j, yy, length, rot, gamma, tau);
         const double limit = m.limit_compression(b);
@@ -176,8 +185,9 @@ struct LaminaView {
 }  // namespace
 
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
-                           const ScalarField& volume, const VectorField& force, int count) {
-  const LaminaView v{model, x, y, volume};
+                           const VectorField& velocity, const ScalarField& volume,
+                           const VectorField& force, int count) {
+  const LaminaView v{model, x, y, volume, velocity};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
@@ -188,7 +198,7 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
                                    const VectorField& y, const ScalarField& volume,
                                    const ScalarField& energy, int count) {
-  const LaminaView v{model, x, y, volume};
+  const LaminaView v{model, x, y, volume, VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
@@ -233,7 +243,9 @@ double lamina_stable_time_step(const LaminaModel& model, const ScalarField& dens
         if (mi > 0) sum += 8.0 * k * moment * moment / (mi * mi);
         sum += node_spring / volume(i) + extra_per_volume;
         if (sum > 0) {
-          const double dt_i = sqrt_(2.0 * density(i) / sum);
+          const double undamped = sqrt_(2.0 * density(i) / sum);
+          const double zeta = m.rate_time(i) / undamped;
+          const double dt_i = undamped * (sqrt_(1.0 + zeta * zeta) - zeta);
           low = dt_i < low ? dt_i : low;
         }
       },

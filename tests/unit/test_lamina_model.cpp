@@ -122,8 +122,8 @@ TEST(LaminaModel, RigidRotationGivesNoForce) {
       input::Deck::parse(laminate_deck("[45/0/-45/90]s"), "laminate.xml", *deck_schema()));
   auto max_force = [&] {
     VectorField f("f", sim.nodes().count);
-    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, sim.nodes().volume, f,
-                          sim.nodes().count);
+    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, VectorField(),
+                          sim.nodes().volume, f, sim.nodes().count);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
     double m = 0;
     for (int i = 0; i < sim.nodes().count; ++i)
@@ -190,7 +190,8 @@ TEST(LaminaModel, ForcesAreTheEnergyGradient) {
     return lamina_strain_energy(lam, sim.nodes().x, y, sim.nodes().volume, sim.nodes().count);
   };
   VectorField f("f", sim.nodes().count);
-  compute_lamina_forces(lam, sim.nodes().x, y, sim.nodes().volume, f, sim.nodes().count);
+  compute_lamina_forces(lam, sim.nodes().x, y, VectorField(), sim.nodes().volume, f,
+                        sim.nodes().count);
   auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
   auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
   const double h = 1e-9;

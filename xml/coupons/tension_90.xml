@@ -13,7 +13,6 @@
   <ParameterList name="Materials">
     <ParameterList name="IM7_8552">
       <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
-      <Parameter name="Rate Time" type="string" value="0 s"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">

@@ -3,7 +3,7 @@
      inside a material sublist (the path is relative to the deck's directory).
      Not in the paper, and so left to documented defaults (see `pdimpact check`): E33 = E22 is
      given by the paper; G13 = G12 likewise; Nu13 = Nu12, Nu23 = 0.5, G23 = E22/(2(1 + Nu23)),
-     Softening Strain 0.02, Rate Time 1 us. -->
+     Softening Strain 0.02, Rate Time 0 s (the rate term off). -->
 <ParameterList name="IM7_8552">
   <Parameter name="Model" type="string" value="Lamina"/>
   <Parameter name="Density" type="string" value="98.6 lb/ft^3"/>

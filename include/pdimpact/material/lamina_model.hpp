@@ -31,6 +31,7 @@ struct LaminaModel {
   ScalarField shear13, shear23;  // per node: interply shear micromoduli along / across the fibre
   ScalarField fiber_cos, fiber_sin;  // per node: fibre direction in the x-y plane
   ScalarField softening;             // per node: eps_0 of the matrix softening
+  ScalarField rate_time;             // per node: tau of the rate term D eps-dot = tau c eps-dot
   ScalarField theta;                 // scratch: in-layer dilatation
   Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace> rotation;  // scratch: R_i, row-major
 

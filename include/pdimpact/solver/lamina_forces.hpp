@@ -15,16 +15,20 @@
 
 namespace pdimpact {
 
-/// Overwrites `force` with the bond force densities.
+/// Overwrites `force` with the bond force densities; `velocity` feeds the rate term
+/// tau c eps-dot of fibre, matrix and interply-normal responses (eps-dot from the relative
+/// velocity along the deformed bond).
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
-                           const ScalarField& volume, const VectorField& force, int count);
+                           const VectorField& velocity, const ScalarField& volume,
+                           const VectorField& force, int count);
 /// Strain energy density of each node [J/m^3] (pass 1 must be current: call after forces).
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
                                    const VectorField& y, const ScalarField& volume,
                                    const ScalarField& energy, int count);
 double lamina_strain_energy(const LaminaModel& model, const VectorField& x, const VectorField& y,
                             const ScalarField& volume, int count);
-/// Silling-Askari step with each bond's own stiffness and a bound for the dilatation term [s].
+/// Silling-Askari step with each bond's own stiffness and a bound for the dilatation term,
+/// reduced for the rate term's damping by sqrt(1 + zeta^2) - zeta, zeta = tau / dt_i [s].
 double lamina_stable_time_step(const LaminaModel& model, const ScalarField& density,
                                const ScalarField& volume, int count, double node_spring,
                                double extra_per_volume);
