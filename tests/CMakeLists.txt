@@ -59,6 +59,9 @@ add_test(NAME cli_coupon_tension_plus_minus_45
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_plus_minus_45.xml
           ${CMAKE_CURRENT_BINARY_DIR}/coupon_pm45 0.68 0.01944 --modulus-only --shear)
+add_test(NAME cli_threads_1_vs_2_laminate
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_laminate)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check
