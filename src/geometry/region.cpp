@@ -18,11 +18,15 @@ input::SchemaPtr region_schema() {
   auto plate = std::make_shared<Schema>(
       "A plate in the x-y plane: grid spacing in plane, `Layers` node layers through the "
       "thickness (z).");
-  plate->vector("Center", kLength, 3, "Centre of the plate", "0 0 0 m")
-      .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
-                positive(), true)
-      .quantity("Width", kLength, "Extent along y; a whole number of grid spacings", "", positive(),
-                true)
+  // Plates and laminates share their in-plane placement.
+  auto in_plane = [&](Schema& s) -> Schema& {
+    return s.vector("Center", kLength, 3, "Centre of the plate", "0 0 0 m")
+        .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
+                  positive(), true)
+        .quantity("Width", kLength, "Extent along y; a whole number of grid spacings", "",
+                  positive(), true);
+  };
+  in_plane(*plate)
       .quantity("Thickness", kLength, "Extent along z", "", positive(), true)
       .integer("Layers", "Node layers through the thickness; 0 takes thickness / grid spacing", "0",
                non_negative());
@@ -30,11 +34,7 @@ input::SchemaPtr region_schema() {
       "A laminate plate in the x-y plane: grid spacing in plane, and through the thickness "
       "(z, top down) the laminate's sublaminates with `Layers Per Sublaminate` node layers each; "
       "each node carries its layer's fibre angle.");
-  laminate->vector("Center", kLength, 3, "Centre of the plate", "0 0 0 m")
-      .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
-                positive(), true)
-      .quantity("Width", kLength, "Extent along y; a whole number of grid spacings", "", positive(),
-                true)
+  in_plane(*laminate)
       .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
       .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1));
   auto region = std::make_shared<Schema>("One block of nodes of one material.");

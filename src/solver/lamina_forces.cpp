@@ -105,19 +105,32 @@ struct LaminaView {
 #endif
   }
 
+  /// The deformed bond i -> j of bond b: Y = y_j - y_i, its length r, reference length and strain.
+  struct Bond {
+    int j;
+    double yy[3], r, length, eps;
+  };
+  KOKKOS_INLINE_FUNCTION Bond bond(int i, std::int64_t b) const {
+    Bond s;
+    s.j = m.bonds.neighbors(b);
+    for (int d = 0; d < 3; ++d) s.yy[d] = y(s.j, d) - y(i, d);
+    s.r = sqrt_(s.yy[0] * s.yy[0] + s.yy[1] * s.yy[1] + s.yy[2] * s.yy[2]);
+    s.length = 1.0 / m.bonds.inv_length(b);
+    s.eps = s.r / s.length - 1.0;
+    return s;
+  }
+
   /// Pass 2 for node i.
   KOKKOS_INLINE_FUNCTION void forces(int i, const VectorField& force) const {
     double f[3] = {0, 0, 0};
     const double ki = m.dilatation(i), ti = m.theta(i), mi = m.weighted_volume(i);
     for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
       if (m.bonds.broken(b)) continue;
-      const int j = m.bonds.neighbors(b);
-      double yy[3];
-      for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
-      const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
-      if (!(r > 0)) continue;
-      const double length = 1.0 / m.bonds.inv_length(b);
-      const double eps = r / length - 1.0;
+      const Bond s = bond(i, b);
+      if (!(s.r > 0)) continue;
+      const int j = s.j;
+      const double* yy = s.yy;
+      const double r = s.r, length = s.length, eps = s.eps;
       const double vj = volume(j);
       // Rate term: tau c eps-dot with the unsoftened micromodulus and tau the mean of the ends.
       double viscous = 0;
@@ -162,18 +175,15 @@ struct LaminaView {
     double w = 0;
     for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
       if (m.bonds.broken(b)) continue;
-      const int j = m.bonds.neighbors(b);
-      double yy[3];
-      for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
-      const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
-      const double length = 1.0 / m.bonds.inv_length(b);
-      const double eps = r / length - 1.0;
+      const Bond s = bond(i, b);
+      const int j = s.j;
+      const double length = s.length, eps = s.eps;
       double wb;
       if (!interply(b)) {
         wb = in_layer_potential(b, i, eps);
       } else {
         double rot[9], gamma[3], tau[3];
-        interply_shear(i, j, yy, length, rot, gamma, tau);
+        interply_shear(i, j, s.yy, length, rot, gamma, tau);
         wb = 0.5 * m.micromodulus(b) * eps * eps + 0.5 * (gamma[0] * tau[0] + gamma[1] * tau[1]);
       }
       w += 0.5 * wb * length * volume(j);
