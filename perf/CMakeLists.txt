@@ -1,3 +1,6 @@
 add_executable(pdimpact_bench_pmb_cube pmb_cube_benchmark.cpp)
 target_link_libraries(pdimpact_bench_pmb_cube PRIVATE pdimpact_core)
 target_compile_options(pdimpact_bench_pmb_cube PRIVATE -Wall -Wextra)
+add_executable(pdimpact_bench_lamina_plate lamina_plate_benchmark.cpp)
+target_link_libraries(pdimpact_bench_lamina_plate PRIVATE pdimpact_core)
+target_compile_options(pdimpact_bench_lamina_plate PRIVATE -Wall -Wextra)

@@ -292,12 +292,28 @@ std::size_t Simulation::node_bytes() const {
   }
   bytes += (nodes_.material.span() + nodes_.region.span()) * sizeof(int);
   bytes += bonds_.offsets.span() * sizeof(std::int64_t);
+  if (lamina_) {
+    const LaminaModel& m = *lamina_;
+    for (const auto& v : {m.dilatation, m.weighted_volume, m.shear13, m.shear23, m.fiber_cos,
+                          m.fiber_sin, m.softening, m.rate_time, m.theta, m.dilatation_term}) {
+      bytes += v.span() * sizeof(double);
+    }
+    bytes += m.frame.span() * sizeof(double) + m.interply_begin.span() * sizeof(std::int64_t);
+  }
   return bytes;
 }
 
 std::size_t Simulation::bond_bytes() const {
-  return bonds_.neighbors.span() * sizeof(int) + bonds_.inv_length.span() * sizeof(double) +
-         bonds_.broken.span() * sizeof(std::uint8_t);
+  std::size_t bytes = bonds_.neighbors.span() * sizeof(int) +
+                      bonds_.inv_length.span() * sizeof(double) +
+                      bonds_.broken.span() * sizeof(std::uint8_t);
+  if (lamina_) {
+    const LaminaModel& m = *lamina_;
+    bytes += (m.micromodulus.span() + m.limit_tension.span() + m.limit_compression.span()) *
+                 sizeof(double) +
+             m.family.span() * sizeof(std::uint8_t);
+  }
+  return bytes;
 }
 
 std::vector<std::string> Simulation::history_columns() const {

@@ -107,13 +107,14 @@ Matrix6 effective_stiffness(const FamilyGeometry& g, const BondConstants& k) {
     }
   }
   // The two vertical interply bonds of an interior node (up and down, |xi| = dz). Their
-  // co-rotated tangential stretch is the tensor shear strain E13 = gamma13 / 2 (the rotation
-  // takes up the other half), so a shear micromodulus c gives C55 = c dz V / 4.
+  // tangential stretch in the layer-attached frame is the engineering shear strain gamma13
+  // (the frame turns with the layer's in-plane material lines, not with the through-thickness
+  // fibre of material), so a shear micromodulus c gives C55 = c dz V.
   const double dz_volume =
       g.layer_spacing * g.in_plane_spacing * g.in_plane_spacing * g.layer_spacing;
   c[2][2] += k.normal * dz_volume;
-  c[4][4] += 0.25 * k.shear13 * dz_volume;
-  c[3][3] += 0.25 * k.shear23 * dz_volume;
+  c[4][4] += k.shear13 * dz_volume;
+  c[3][3] += k.shear23 * dz_volume;
   return c;
 }
 
@@ -184,8 +185,8 @@ Calibration calibrate(const FamilyGeometry& g, const LaminaMaterial& material) {
   const double dz_volume =
       g.layer_spacing * g.in_plane_spacing * g.in_plane_spacing * g.layer_spacing;
   k.normal = t.E33 / dz_volume;
-  k.shear13 = 4 * t.G13 / dz_volume;
-  k.shear23 = 4 * t.G23 / dz_volume;
+  k.shear13 = t.G13 / dz_volume;
+  k.shear23 = t.G23 / dz_volume;
 
   const Matrix6 achieved = effective_stiffness(g, k);
   cal.achieved = engineering_constants(achieved);

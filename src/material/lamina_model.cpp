@@ -1,5 +1,6 @@
 #include "pdimpact/material/lamina_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -125,53 +126,60 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   std::vector<int> new_neighbors;
   std::vector<double> new_inv_length, micro, limit_t, limit_c;
   std::vector<std::uint8_t> family;
+  std::vector<std::int64_t> interply_begin(n, 0);
   for (int i = 0; i < n; ++i) {
     new_offsets[i] = static_cast<std::int64_t>(new_neighbors.size());
+    interply_begin[i] = new_offsets[i];
     if (layer(i) < 0) continue;
     const auto& ci = by_layer.at({region(i), layer(i)}).constants;
     const double dx = regions[region(i)].spacing[0];
     const LaminaMaterial& mat = laminae[regions[region(i)].material];
-    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
-      const int j = neighbors(b);
-      if (region(j) != region(i) || layer(j) < 0) continue;
-      const double d[3] = {x(j, 0) - x(i, 0), x(j, 1) - x(i, 1), x(j, 2) - x(i, 2)};
-      const double r = 1.0 / inv_length(b);
-      std::uint8_t f = 0;
-      double c = 0;
-      if (layer(j) == layer(i)) {
-        const double along = (d[0] * fc[i] + d[1] * fs[i]) / r;  // cos(phi)
-        if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
-          f = kFiberBond;
-          c = ci.fiber;
-          limit_t.push_back(mat.fiber_tension);
-          limit_c.push_back(mat.fiber_compression);
+    // In-layer bonds first, then interply ones, so the kernels run two tight loops.
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) interply_begin[i] = static_cast<std::int64_t>(new_neighbors.size());
+      for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+        const int j = neighbors(b);
+        if (region(j) != region(i) || layer(j) < 0) continue;
+        if ((layer(j) != layer(i)) != (pass == 1)) continue;
+        const double d[3] = {x(j, 0) - x(i, 0), x(j, 1) - x(i, 1), x(j, 2) - x(i, 2)};
+        const double r = 1.0 / inv_length(b);
+        std::uint8_t f = 0;
+        double c = 0;
+        if (layer(j) == layer(i)) {
+          const double along = (d[0] * fc[i] + d[1] * fs[i]) / r;  // cos(phi)
+          if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
+            f = kFiberBond;
+            c = ci.fiber;
+            limit_t.push_back(mat.fiber_tension);
+            limit_c.push_back(mat.fiber_compression);
+          } else {
+            f = kMatrixBond;
+            c = ci.matrix0 + ci.matrix2 * along * along;
+            const bool across = std::fabs(along) < 0.5;  // 90 degrees to the fibre, else 45
+            limit_t.push_back(across ? mat.matrix_tension : 0.5 * mat.matrix_shear);
+            limit_c.push_back(across ? mat.matrix_compression : -0.5 * mat.matrix_shear);
+          }
+          m_node[i] += r * r * volume(j);
+        } else if (std::abs(layer(j) - layer(i)) == 1 && std::fabs(d[0]) < 1e-6 * dx &&
+                   std::fabs(d[1]) < 1e-6 * dx) {
+          f = kInterplyBond;
+          const auto& cj = by_layer.at({region(j), layer(j)}).constants;
+          c = 0.5 * (ci.normal + cj.normal);
+          // Energy equivalence: one vertical bond per dx^2 of interface; a pair at failure stores
+          // c eps^2 |xi| V_i V_j / 2 (linear response), which must equal G dx^2. The shear
+          // micromodulus is the mean over both ends and both in-plane directions.
+          const double pair = r * volume(i) * volume(j);
+          const double shear = 0.25 * (ci.shear13 + ci.shear23 + cj.shear13 + cj.shear23);
+          limit_t.push_back(std::sqrt(2 * mat.mode_I_toughness * dx * dx / (c * pair)));
+          limit_c.push_back(std::sqrt(2 * mat.mode_II_toughness * dx * dx / (shear * pair)));
         } else {
-          f = kMatrixBond;
-          c = ci.matrix0 + ci.matrix2 * along * along;
-          const bool across = std::fabs(along) < 0.5;  // 90 degrees to the fibre, else 45
-          limit_t.push_back(across ? mat.matrix_tension : 0.5 * mat.matrix_shear);
-          limit_c.push_back(across ? mat.matrix_compression : -0.5 * mat.matrix_shear);
+          continue;
         }
-        m_node[i] += r * r * volume(j);
-      } else if (std::abs(layer(j) - layer(i)) == 1 && std::fabs(d[0]) < 1e-6 * dx &&
-                 std::fabs(d[1]) < 1e-6 * dx) {
-        f = kInterplyBond;
-        const auto& cj = by_layer.at({region(j), layer(j)}).constants;
-        c = 0.5 * (ci.normal + cj.normal);
-        // Energy equivalence: one vertical bond per dx^2 of interface; a pair at failure stores
-        // c eps^2 |xi| V_i V_j / 2 (linear response), which must equal G dx^2. The shear
-        // micromodulus is the mean over both ends and both in-plane directions.
-        const double pair = r * volume(i) * volume(j);
-        const double shear = 0.25 * (ci.shear13 + ci.shear23 + cj.shear13 + cj.shear23);
-        limit_t.push_back(std::sqrt(2 * mat.mode_I_toughness * dx * dx / (c * pair)));
-        limit_c.push_back(std::sqrt(2 * mat.mode_II_toughness * dx * dx / (shear * pair)));
-      } else {
-        continue;
+        new_neighbors.push_back(j);
+        new_inv_length.push_back(inv_length(b));
+        micro.push_back(c);
+        family.push_back(f);
       }
-      new_neighbors.push_back(j);
-      new_inv_length.push_back(inv_length(b));
-      micro.push_back(c);
-      family.push_back(f);
     }
   }
   new_offsets[n] = static_cast<std::int64_t>(new_neighbors.size());
@@ -181,6 +189,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.bonds.inv_length = device(new_inv_length, "pdimpact::lamina_inv_length");
   model.bonds.broken = FlagField("pdimpact::lamina_broken", new_neighbors.size());
   model.family = device(family, "pdimpact::lamina_family");
+  model.interply_begin = device(interply_begin, "pdimpact::lamina_interply_begin");
   // Surface correction, per family: a node near an edge misses part of its in-layer family;
   // scale its fibre and matrix bonds by (interior moment / own moment) of that family, with
   // sum c |xi| V as the moment and the largest moment in the node's layer as the interior one.
@@ -220,8 +229,9 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.softening = device(eps0, "pdimpact::lamina_softening");
   model.rate_time = device(tau, "pdimpact::lamina_rate_time");
   model.theta = ScalarField("pdimpact::lamina_theta", n);
-  model.rotation =
-      Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace>("pdimpact::rotation", n);
+  model.dilatation_term = ScalarField("pdimpact::lamina_dilatation_term", n);
+  model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
+  model.frame = Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame", n);
   return model;
 }
 

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "pdimpact/core/matrix3.hpp"
+#include "pdimpact/core/math.hpp"
 
 namespace pdimpact {
 namespace {
@@ -12,47 +12,70 @@ struct LaminaView {
   LaminaModel m;
   VectorField x, y;
   ScalarField volume;
-  VectorField v;  // empty: no rate term (energy evaluation)
+  VectorField v;  // empty without a rate term
 
   KOKKOS_INLINE_FUNCTION bool interply(std::int64_t b) const {
     return m.family(b) == kInterplyBond;
   }
 
-  /// Pass 1 for node i.
+  /// Pass 1 for node i: theta_i, 2 k_i theta_i / m_i, and where the node has interply bonds
+  /// its layer frame: with the in-layer gradient F = (sum Y (x) xi V)(sum xi (x) xi V)^-1 (x-y
+  /// block), t = F e_x / |F e_x| and n = F e_x x F e_y / |F e_x x F e_y|.
   KOKKOS_INLINE_FUNCTION void kinematics(int i) const {
-    double dil = 0, k[9] = {0}, nmat[9] = {0};
-    bool vertical = false;
-    for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
-      const int j = m.bonds.neighbors(b);
-      double xi[3], yy[3];
-      for (int d = 0; d < 3; ++d) {
-        xi[d] = x(j, d) - x(i, d);
-        yy[d] = y(j, d) - y(i, d);
-      }
-      const double length = 1.0 / m.bonds.inv_length(b);
-      if (!interply(b)) {
-        const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
-        dil += length * (r - length) * volume(j);
-      } else {
-        vertical = true;
-      }
-      for (int p = 0; p < 3; ++p)
-        for (int q = 0; q < 3; ++q) {
-          k[3 * p + q] += xi[p] * xi[q] * volume(j);
-          nmat[3 * p + q] += yy[p] * xi[q] * volume(j);
+    const double* __restrict xp = x.data();
+    const double* __restrict yp = y.data();
+    const double* __restrict vol = volume.data();
+    const double* __restrict inv_length = m.bonds.inv_length.data();
+    const int* __restrict neighbors = m.bonds.neighbors.data();
+    const std::uint8_t* __restrict broken = m.bonds.broken.data();
+    const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i),
+                       end = m.bonds.offsets(i + 1);
+    const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1], xi2 = xp[3 * i + 2];
+    const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
+    double dil = 0, kxx = 0, kxy = 0, kyy = 0;
+    double nx0 = 0, nx1 = 0, nx2 = 0, ny0 = 0, ny1 = 0, ny2 = 0;
+    for (std::int64_t b = begin; b < mid; ++b) {
+      const std::size_t j = neighbors[b];
+      const double a0 = xp[3 * j] - xi0, a1 = xp[3 * j + 1] - xi1, a2 = xp[3 * j + 2] - xi2;
+      const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;
+      const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
+      const double w = broken[b] ? 0.0 : vol[j];
+      // |xi| (r - |xi|) = (xi . xi)(r / |xi| - 1): no division per bond.
+      dil += (a0 * a0 + a1 * a1 + a2 * a2) * (r * inv_length[b] - 1.0) * w;
+      kxx += a0 * a0 * w;
+      kxy += a0 * a1 * w;
+      kyy += a1 * a1 * w;
+      nx0 += e0 * a0 * w;
+      nx1 += e1 * a0 * w;
+      nx2 += e2 * a0 * w;
+      ny0 += e0 * a1 * w;
+      ny1 += e1 * a1 * w;
+      ny2 += e2 * a1 * w;
+    }
+    const double mi = m.weighted_volume(i);
+    const double theta = mi > 0 ? 2.0 * dil / mi : 0.0;
+    m.theta(i) = theta;
+    m.dilatation_term(i) = mi > 0 ? 2.0 * m.dilatation(i) * theta / mi : 0.0;
+    if (mid == end) return;  // no interply bonds: the frame is never read
+
+    double frame[6] = {1, 0, 0, 0, 0, 1};  // reference axes where F is undefined
+    const double det = kxx * kyy - kxy * kxy;
+    if (det > 1e-12 * (kxx + kyy) * (kxx + kyy)) {
+      const double ixx = kyy / det, ixy = -kxy / det, iyy = kxx / det;
+      const double fx[3] = {nx0 * ixx + ny0 * ixy, nx1 * ixx + ny1 * ixy, nx2 * ixx + ny2 * ixy};
+      const double fy[3] = {nx0 * ixy + ny0 * iyy, nx1 * ixy + ny1 * iyy, nx2 * ixy + ny2 * iyy};
+      const double nn[3] = {fx[1] * fy[2] - fx[2] * fy[1], fx[2] * fy[0] - fx[0] * fy[2],
+                            fx[0] * fy[1] - fx[1] * fy[0]};
+      const double lt = sqrt_(fx[0] * fx[0] + fx[1] * fx[1] + fx[2] * fx[2]);
+      const double ln = sqrt_(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      if (lt > 0 && ln > 0) {
+        for (int d = 0; d < 3; ++d) {
+          frame[d] = fx[d] / lt;
+          frame[3 + d] = nn[d] / ln;
         }
+      }
     }
-    m.theta(i) = m.weighted_volume(i) > 0 ? 2.0 * dil / m.weighted_volume(i) : 0.0;
-    double kinv[9], f[9], r[9];
-    const double scale = k[0] + k[4] + k[8];
-    if (vertical && invert3(k, kinv, 1e-12 * scale * scale * scale)) {
-      multiply3(nmat, kinv, f);
-      polar_rotation3(f, r);
-    } else {
-      for (int q = 0; q < 9; ++q) r[q] = q % 4 == 0 ? 1.0 : 0.0;  // unused: no intact interply bond
-    }
-    for (int q = 0; q < 9; ++q) m.rotation(i, q) = r[q];
+    for (int q = 0; q < 6; ++q) m.frame(i, q) = frame[q];
   }
 
   /// Shear micromodulus tensor (x-y block) of node i: c13 a a^T + c23 b b^T.
@@ -63,21 +86,49 @@ struct LaminaView {
     s[3] = c13 * sn * sn + c23 * c * c;
   }
 
-  /// Interply shear of bond i -> j: the frame R_ij, the tangential stretch gamma (in that frame)
-  /// and the shear stress tau = S gamma.
-  KOKKOS_INLINE_FUNCTION void interply_shear(int i, int j, const double yy[3], double length,
-                                             double rot[9], double gamma[3], double tau[3]) const {
-    double mean[9];
-    for (int q = 0; q < 9; ++q) mean[q] = 0.5 * (m.rotation(i, q) + m.rotation(j, q));
-    polar_rotation3(mean, rot);
+  /// Interply shear of bond i -> j: the pair's frame R = [u, w, n] (u the mean of the two
+  /// nodes' t, n their mean normal made normal to u, w = n x u: the same from both ends, so the
+  /// forces are equal and opposite, and it turns with any rigid rotation), the tangential
+  /// stretch gamma of the bond in that frame and the shear stress tau = S gamma.
+  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, const double yy[3], double il,
+                                                  double rot[9], double gamma[3],
+                                                  double tau[3]) const {
+    double u[3], n[3];
+    for (int d = 0; d < 3; ++d) {
+      u[d] = m.frame(i, d) + m.frame(j, d);
+      n[d] = m.frame(i, 3 + d) + m.frame(j, 3 + d);
+    }
+    const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    const double un = uu > 0 ? (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]) / uu : 0.0;
+    for (int d = 0; d < 3; ++d) n[d] -= un * u[d];
+    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    if (uu > 0 && nn > 0) {
+      const double iu = 1.0 / sqrt_(uu), in = 1.0 / sqrt_(nn);
+      for (int d = 0; d < 3; ++d) {
+        u[d] *= iu;
+        n[d] *= in;
+      }
+    } else {  // the two frames point opposite ways: fall back to the reference axes
+      for (int d = 0; d < 3; ++d) {
+        u[d] = d == 0;
+        n[d] = d == 2;
+      }
+    }
+    const double w[3] = {n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
+                         n[0] * u[1] - n[1] * u[0]};
+    for (int d = 0; d < 3; ++d) {  // row-major R, columns u, w, n
+      rot[3 * d] = u[d];
+      rot[3 * d + 1] = w[d];
+      rot[3 * d + 2] = n[d];
+    }
     double local[3], xi[3];
     for (int d = 0; d < 3; ++d) {
       local[d] = rot[d] * yy[0] + rot[3 + d] * yy[1] + rot[6 + d] * yy[2];  // R^T Y
       xi[d] = x(j, d) - x(i, d);
     }
     double g[3] = {local[0] - xi[0], local[1] - xi[1], local[2] - xi[2]};
-    const double along = (g[0] * xi[0] + g[1] * xi[1] + g[2] * xi[2]) / (length * length);
-    for (int d = 0; d < 3; ++d) gamma[d] = (g[d] - along * xi[d]) / length;
+    const double along = (g[0] * xi[0] + g[1] * xi[1] + g[2] * xi[2]) * il * il;
+    for (int d = 0; d < 3; ++d) gamma[d] = (g[d] - along * xi[d]) * il;
     double si[4], sj[4];
     shear_tensor(i, si);
     shear_tensor(j, sj);
@@ -86,12 +137,8 @@ struct LaminaView {
     tau[2] = 0;
   }
 
-  /// In-layer bond micromodulus at strain eps (matrix bonds soften in tension), and the
-  /// micro-potential per unit length that goes with it.
-  KOKKOS_INLINE_FUNCTION double in_layer_stiffness(std::int64_t b, int i, double eps) const {
-    const double c = m.micromodulus(b);
-    return m.family(b) == kMatrixBond && eps > 0 ? c / (1.0 + eps / m.softening(i)) : c;
-  }
+  /// The micro-potential per unit length of an in-layer bond at strain eps (matrix bonds soften
+  /// in tension: c / (1 + eps / eps_0)).
   KOKKOS_INLINE_FUNCTION double in_layer_potential(std::int64_t b, int i, double eps) const {
     const double c = m.micromodulus(b), e0 = m.softening(i);
     if (m.family(b) == kMatrixBond && eps > 0) return c * e0 * (eps - e0 * log1p_(eps / e0));
@@ -120,54 +167,96 @@ struct LaminaView {
     return s;
   }
 
-  /// Pass 2 for node i.
+  /// Pass 2 for node i, in-layer bonds: with A = 2 k theta / m, |xi| / r = 1 / (1 + eps) and
+  /// s = eps / eps_0 for matrix bonds in tension (else 0), the force density
+  /// [c eps / (1 + s) + |xi| (A_i + A_j) + tau c eps-dot] e V_j / r takes one division per bond.
+  template <bool with_rate>
+  KOKKOS_INLINE_FUNCTION void in_layer_forces(int i, double f[3]) const {
+    const double* __restrict yp = y.data();
+    const double* __restrict vol = volume.data();
+    const double* __restrict inv_length = m.bonds.inv_length.data();
+    const double* __restrict micro = m.micromodulus.data();
+    const double* __restrict limit_t = m.limit_tension.data();
+    const double* __restrict limit_c = m.limit_compression.data();
+    const double* __restrict dterm = m.dilatation_term.data();
+    const std::uint8_t* __restrict family = m.family.data();
+    const int* __restrict neighbors = m.bonds.neighbors.data();
+    std::uint8_t* __restrict broken = m.bonds.broken.data();
+    const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i);
+    const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
+    const double ai = dterm[i], inv_e0 = 1.0 / m.softening(i);
+    double f0 = 0, f1 = 0, f2 = 0;
+    PDIMPACT_SIMD_SUM3(f0, f1, f2)
+    for (std::int64_t b = begin; b < mid; ++b) {
+      const std::size_t j = neighbors[b];
+      const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;
+      const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
+      const double il = inv_length[b];
+      const double eps = r * il - 1.0;
+      // Irreversible failure; both copies of the bond see the same strain and limits.
+      const bool was_broken = broken[b];
+      const bool alive = !was_broken & (eps <= limit_t[b]) & (eps >= limit_c[b]) & (r > 0);
+      if (!alive & !was_broken) broken[b] = 1;
+      const double soft = (family[b] == kMatrixBond) & (eps > 0) ? eps * inv_e0 : 0.0;
+      double stress = micro[b] * eps * il + (ai + dterm[j]) * (1.0 + soft);
+      if (with_rate) {
+        const double rate =
+            ((v(j, 0) - v(i, 0)) * e0 + (v(j, 1) - v(i, 1)) * e1 + (v(j, 2) - v(i, 2)) * e2) * il *
+            il / (1.0 + eps);
+        stress += 0.5 * (m.rate_time(i) + m.rate_time(j)) * micro[b] * rate * il * (1.0 + soft);
+      }
+      const double scale = alive ? vol[j] * stress / ((1.0 + eps) * (1.0 + soft)) : 0.0;
+      f0 += scale * e0;
+      f1 += scale * e1;
+      f2 += scale * e2;
+    }
+    f[0] += f0;
+    f[1] += f1;
+    f[2] += f2;
+  }
+
+  /// Pass 2 for node i, interply bonds: normal c_n eps and the co-rotated shear; failure by
+  /// (eps / eps_Ic)^2 + (gamma / gamma_IIc)^2 >= 1.
+  template <bool with_rate>
+  KOKKOS_INLINE_FUNCTION void interply_forces(int i, double f[3]) const {
+    for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
+      if (m.bonds.broken(b)) continue;
+      const int j = m.bonds.neighbors(b);
+      double yy[3];
+      for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
+      const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
+      if (!(r > 0)) continue;
+      const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
+      double axial = m.micromodulus(b) * eps;
+      if (with_rate) {
+        const double rate = ((v(j, 0) - v(i, 0)) * yy[0] + (v(j, 1) - v(i, 1)) * yy[1] +
+                             (v(j, 2) - v(i, 2)) * yy[2]) *
+                            inv_r * il;
+        axial += 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * rate;
+      }
+      double rot[9], gamma[3], tau[3];
+      interply_shear(i, j, yy, il, rot, gamma, tau);
+      // Limits are infinite where failure is off (No Failure): the ratios are then 0.
+      const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
+      const double slide = sqrt_(gamma[0] * gamma[0] + gamma[1] * gamma[1] + gamma[2] * gamma[2]) /
+                           m.limit_compression(b);
+      if (open * open + slide * slide >= 1.0) {
+        m.bonds.broken(b) = 1;
+        continue;
+      }
+      const double vj = volume(j), scale = axial * vj * inv_r;
+      for (int d = 0; d < 3; ++d) {
+        f[d] += (rot[3 * d] * tau[0] + rot[3 * d + 1] * tau[1] + rot[3 * d + 2] * tau[2]) * vj +
+                scale * yy[d];
+      }
+    }
+  }
+
+  template <bool with_rate>
   KOKKOS_INLINE_FUNCTION void forces(int i, const VectorField& force) const {
     double f[3] = {0, 0, 0};
-    const double ki = m.dilatation(i), ti = m.theta(i), mi = m.weighted_volume(i);
-    for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
-      const Bond s = bond(i, b);
-      if (!(s.r > 0)) continue;
-      const int j = s.j;
-      const double* yy = s.yy;
-      const double r = s.r, length = s.length, eps = s.eps;
-      const double vj = volume(j);
-      // Rate term: tau c eps-dot with the unsoftened micromodulus and tau the mean of the ends.
-      double viscous = 0;
-      if (v.extent(0) > 0) {
-        const double rate = ((v(j, 0) - v(i, 0)) * yy[0] + (v(j, 1) - v(i, 1)) * yy[1] +
-                             (v(j, 2) - v(i, 2)) * yy[2]) /
-                            (r * length);
-        viscous = 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * rate;
-      }
-      double axial;
-      if (!interply(b)) {
-        // Irreversible failure; both copies of the bond see the same strain and limits.
-        if (eps > m.limit_tension(b) || eps < m.limit_compression(b)) {
-          m.bonds.broken(b) = 1;
-          continue;
-        }
-        const double mj = m.weighted_volume(j);
-        axial = in_layer_stiffness(b, i, eps) * eps + viscous +
-                2.0 * length * (ki * ti / mi + (mj > 0 ? m.dilatation(j) * m.theta(j) / mj : 0.0));
-      } else {
-        axial = m.micromodulus(b) * eps + viscous;
-        double rot[9], gamma[3], tau[3];
-        interply_shear(i, j, yy, length, rot, gamma, tau);
-        const double limit = m.limit_compression(b);
-        const double slide2 =
-            (gamma[0] * gamma[0] + gamma[1] * gamma[1] + gamma[2] * gamma[2]) / (limit * limit);
-        const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
-        if (open * open + slide2 >= 1.0) {
-          m.bonds.broken(b) = 1;
-          continue;
-        }
-        for (int d = 0; d < 3; ++d) {
-          f[d] += (rot[3 * d] * tau[0] + rot[3 * d + 1] * tau[1] + rot[3 * d + 2] * tau[2]) * vj;
-        }
-      }
-      for (int d = 0; d < 3; ++d) f[d] += axial * vj * yy[d] / r;
-    }
+    in_layer_forces<with_rate>(i, f);
+    interply_forces<with_rate>(i, f);
     for (int d = 0; d < 3; ++d) force(i, d) = f[d];
   }
 
@@ -183,7 +272,7 @@ struct LaminaView {
         wb = in_layer_potential(b, i, eps);
       } else {
         double rot[9], gamma[3], tau[3];
-        interply_shear(i, j, s.yy, length, rot, gamma, tau);
+        interply_shear(i, j, s.yy, m.bonds.inv_length(b), rot, gamma, tau);
         wb = 0.5 * m.micromodulus(b) * eps * eps + 0.5 * (gamma[0] * tau[0] + gamma[1] * tau[1]);
       }
       w += 0.5 * wb * length * volume(j);
@@ -197,12 +286,19 @@ struct LaminaView {
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const VectorField& velocity, const ScalarField& volume,
                            const VectorField& force, int count) {
-  const LaminaView v{model, x, y, volume, velocity};
+  const LaminaView v{model, x, y, volume, model.has_rate ? velocity : VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
-  Kokkos::parallel_for(
-      "pdimpact::lamina_forces", NodeRange(0, count), KOKKOS_LAMBDA(int i) { v.forces(i, force); });
+  if (model.has_rate) {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_forces", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.forces<true>(i, force); });
+  } else {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_forces", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.forces<false>(i, force); });
+  }
 }
 
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,

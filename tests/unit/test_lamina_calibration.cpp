@@ -66,12 +66,14 @@ TEST(LaminaCalibration, StiffnessIsTheFamilyEnergy) {
     }
   theta /= m;
   w += 0.5 * k.dilatation * theta * theta;
-  // Up and down bonds: normal strain e33; in the co-rotated frame (the polar rotation of a
-  // symmetric strain is the identity) the tangential stretches are e13 and e23.
+  // Up and down bonds: normal strain e33; in the layer-attached frame (which turns with the
+  // layer's in-plane lines, here by e31 and e32) the tangential stretches are the engineering
+  // shears 2 e13 and 2 e23.
   const double dz = g.layer_spacing;
   for (int side = 0; side < 2; ++side) {
     const double wn = 0.5 * k.normal * e[2][2] * e[2][2] * dz;
-    const double ws = 0.5 * (k.shear13 * e[0][2] * e[0][2] + k.shear23 * e[1][2] * e[1][2]) * dz;
+    const double ws =
+        0.5 * (k.shear13 * 4 * e[0][2] * e[0][2] + k.shear23 * 4 * e[1][2] * e[1][2]) * dz;
     w += 0.5 * (wn + ws) * volume;
   }
   EXPECT_NEAR(w_tensor / w, 1.0, 1e-12);

@@ -30,18 +30,26 @@ KOKKOS_INLINE_FUNCTION void multiply3(const double a[9], const double b[9], doub
       c[3 * r + k] = a[3 * r] * b[k] + a[3 * r + 1] * b[3 + k] + a[3 * r + 2] * b[6 + k];
 }
 
-/// The rotation of the polar decomposition F = R U, by Higham's iteration X <- (X + X^-T) / 2
-/// (a fixed number of steps, so results are reproducible); the identity when F is singular or
-/// inverted.
+/// The rotation of the polar decomposition F = R U, by Higham's iteration X <- (X + X^-T) / 2,
+/// stopped once a step changes no entry by more than 1e-9 (the error is then about the square
+/// of that: round-off); the identity when F is singular or inverted. Each step commutes with a
+/// rigid rotation of F, so the result is objective whatever the number of steps.
 KOKKOS_INLINE_FUNCTION void polar_rotation3(const double f[9], double r[9]) {
   double x[9], inv[9];
   for (int k = 0; k < 9; ++k) x[k] = f[k];
   bool ok = true;
-  for (int it = 0; it < 12 && ok; ++it) {
+  for (int it = 0; it < 30; ++it) {
     ok = invert3(x, inv, 1e-300);
     if (!ok) break;
+    double change = 0;
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) x[3 * a + b] = 0.5 * (x[3 * a + b] + inv[3 * b + a]);
+      for (int b = 0; b < 3; ++b) {
+        const double next = 0.5 * (x[3 * a + b] + inv[3 * b + a]);
+        const double step = next > x[3 * a + b] ? next - x[3 * a + b] : x[3 * a + b] - next;
+        change = step > change ? step : change;
+        x[3 * a + b] = next;
+      }
+    if (change < 1e-9) break;
   }
   const double det = x[0] * (x[4] * x[8] - x[5] * x[7]) - x[1] * (x[3] * x[8] - x[5] * x[6]) +
                      x[2] * (x[3] * x[7] - x[4] * x[6]);

@@ -8,15 +8,15 @@
 //                  k theta with theta the in-layer dilatation (2/m) sum |xi| e V, whose energy
 //                  k theta^2 / 2 breaks the Cauchy relation C12 = C66 of a bond-only layer;
 //   interply bonds (to the node directly above and below): a normal response c_n eps and a
-//                  shear response c_s gamma, gamma the bond's tangential stretch in the node's
-//                  co-rotated material frame, with c_s13 along the fibre and c_s23 across it.
+//                  shear response c_s gamma, gamma the bond's tangential stretch in a frame
+//                  attached to the layers (see lamina_forces.hpp), with c_s13 along the fibre
+//                  and c_s23 across it.
 // Why interply bonds join vertically aligned nodes only, with a shear response of their own: at
 // the paper's spacing (dz/dx = 0.0216/0.141 = 0.153) a central (stretch-only) interply bond
 // inclined enough to give G13 adds (dx/dz)^2 = 43 times as much in-plane stiffness, and the
 // in-plane constants would have to be negative (see the test). Vertical bonds touch neither
-// the in-plane stiffness nor each other: C33 = c_n dz V, C55 = c_s13 dz V / 4 and
-// C44 = c_s23 dz V / 4 (the co-rotated tangential stretch is the tensor shear strain, half the
-// engineering one; the rotation takes up the other half).
+// the in-plane stiffness nor each other: C33 = c_n dz V, C55 = c_s13 dz V and C44 = c_s23 dz V
+// (in the layer-attached frame the tangential stretch is the engineering shear strain).
 //
 // A homogeneous strain E gives each in-layer bond the strain n.E.n, so the interior node's energy
 // density is 1/2 E:C:E with C linear in the constants. calibrate() solves C11, C22, C12, C66 for

@@ -19,9 +19,10 @@ namespace pdimpact {
 enum BondFamily : std::uint8_t { kFiberBond = 1, kMatrixBond = 2, kInterplyBond = 3 };
 
 struct LaminaModel {
-  BondList bonds;            // the model's families only
-  FlagField family;          // per bond: BondFamily
-  ScalarField micromodulus;  // per bond: C_f, C_m(phi), or c_n (mean of the two ends)
+  BondList bonds;  // the model's families only; each node's in-layer bonds first, then interply
+  OffsetField interply_begin;  // per node: index of its first interply bond
+  FlagField family;            // per bond: BondFamily
+  ScalarField micromodulus;    // per bond: C_f, C_m(phi), or c_n (mean of the two ends)
   // Per bond failure limits: fibre e_ft0 / e_fc0; matrix e_mt0 / e_mc0 for bonds across the
   // fibre, +-e_ms0/2 for bonds at 45 degrees (they see half the engineering shear strain);
   // interply eps_Ic / gamma_IIc of the mixed-mode rule (eps/eps_Ic)^2 + (gamma/gamma_IIc)^2 >= 1.
@@ -32,8 +33,12 @@ struct LaminaModel {
   ScalarField fiber_cos, fiber_sin;  // per node: fibre direction in the x-y plane
   ScalarField softening;             // per node: eps_0 of the matrix softening
   ScalarField rate_time;             // per node: tau of the rate term D eps-dot = tau c eps-dot
+  bool has_rate = false;             // some node has tau > 0
   ScalarField theta;                 // scratch: in-layer dilatation
-  Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace> rotation;  // scratch: R_i, row-major
+  ScalarField dilatation_term;       // scratch: 2 k theta / m, the dilatation's bond force scale
+  // Scratch: the node's layer frame, unit vectors along the deformed laminate x axis and the
+  // deformed layer normal (see lamina_forces.hpp).
+  Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame;
 
   struct LayerReport {
     std::string region;

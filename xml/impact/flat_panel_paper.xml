@@ -1,0 +1,71 @@
+<!-- The reference paper's unconfigured (flat) panel at the paper's resolution: IM7/8552 skin
+     [45/0/-45/90]3s (24 plies of 0.0072 in = 0.1728 in) smeared into 8 sublaminates, 0.141 in
+     in-plane spacing, horizon 2.015 dx, struck at its centre by the 2.0 in, 91 g aluminium
+     projectile (hemispherical nose). Modelled extent: 106 x 106 spacings (14.946 in square, 8 node
+     layers: 89,888 nodes), the nodes outside a 14.1 in window held fixed as under the picture frame.
+     The paper gives neither the frame's window nor its modelled extent; this extent is chosen so
+     that the skin-stringer model of the same extent has about the paper's 130,000 nodes. -->
+<ParameterList name="pdimpact">
+  <Parameter name="Title" type="string" value="Flat IM7/8552 panel, paper resolution"/>
+  <ParameterList name="Discretization">
+    <Parameter name="Grid Spacing" type="string" value="0.141 in"/>
+    <Parameter name="Horizon" type="string" value="2.015 dx"/>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="IM7_8552">
+      <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Laminates">
+    <ParameterList name="skin">
+      <Parameter name="Material" type="string" value="IM7_8552"/>
+      <Parameter name="Layup" type="string" value="[45/0/-45/90]3s"/>
+      <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
+      <Parameter name="Sublaminates" type="int" value="8"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Regions">
+    <ParameterList name="skin">
+      <Parameter name="Shape" type="string" value="Laminate"/>
+      <Parameter name="Laminate" type="string" value="skin"/>
+      <Parameter name="Length" type="string" value="14.946 in"/>
+      <Parameter name="Width" type="string" value="14.946 in"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Node Sets">
+    <ParameterList name="under frame">
+      <Parameter name="Shape" type="string" value="Frame"/>
+      <Parameter name="Lower Corner" type="string" value="-7.5 -7.5 -1 in"/>
+      <Parameter name="Upper Corner" type="string" value="7.5 7.5 1 in"/>
+      <Parameter name="Window Lower" type="string" value="-7.05 -7.05 in"/>
+      <Parameter name="Window Upper" type="string" value="7.05 7.05 in"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="clamp">
+      <Parameter name="Type" type="string" value="Fixed"/>
+      <Parameter name="Node Set" type="string" value="under frame"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Impactor">
+    <Parameter name="Shape" type="string" value="Hemispherical Cylinder"/>
+    <Parameter name="Radius" type="string" value="1 in"/>
+    <Parameter name="Length" type="string" value="1 in"/>
+    <Parameter name="Mass" type="string" value="91 g"/>
+    <Parameter name="Position" type="string" value="0 0 1.15 in"/>
+    <Parameter name="Velocity" type="string" value="0 0 -356 ft/s"/>
+  </ParameterList>
+  <ParameterList name="Short-Range Forces"/>
+  <ParameterList name="Ballistic Limit">
+    <Parameter name="Lower Velocity" type="string" value="250 ft/s"/>
+    <Parameter name="Upper Velocity" type="string" value="500 ft/s"/>
+    <Parameter name="Tolerance" type="string" value="15 ft/s"/>
+  </ParameterList>
+  <ParameterList name="Solver">
+    <Parameter name="End Time" type="string" value="4 ms"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Snapshots" type="int" value="20"/>
+    <Parameter name="History Interval" type="int" value="20"/>
+  </ParameterList>
+</ParameterList>
