@@ -59,6 +59,12 @@ add_test(NAME cli_coupon_tension_plus_minus_45
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_plus_minus_45.xml
           ${CMAKE_CURRENT_BINARY_DIR}/coupon_pm45 0.68 0.01944 --modulus-only --shear)
+add_test(NAME cli_delamination_mode_I
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_delamination.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/delamination/mode_I.xml ${CMAKE_CURRENT_BINARY_DIR}/mode_I 1.14)
+add_test(NAME cli_delamination_mode_II
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_delamination.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/delamination/mode_II.xml ${CMAKE_CURRENT_BINARY_DIR}/mode_II 3.52)
 add_test(NAME cli_threads_1_vs_2_laminate
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_laminate)

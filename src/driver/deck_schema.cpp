@@ -64,7 +64,9 @@ input::SchemaPtr output_schema() {
   s->text("Directory", "Output directory; empty: '<deck name>_output' in the working directory", "")
       .integer("Snapshots", "Field snapshots after the initial one, evenly spaced; 0: none", "10",
                non_negative())
-      .text("Fields", "Snapshot fields: any of displacement, velocity, force, damage",
+      .text("Fields",
+            "Snapshot fields: any of displacement, velocity, force, damage (with laminate regions "
+            "also fiber_damage, matrix_damage and delamination: broken fractions by bond family)",
             "displacement velocity damage")
       .integer("History Interval", "Steps between history rows", "10", at_least(1))
       .integer("Checkpoint Interval",

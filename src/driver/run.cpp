@@ -11,6 +11,7 @@
 #include "pdimpact/output/atomic_file.hpp"
 #include "pdimpact/output/field_writer.hpp"
 #include "pdimpact/output/history_writer.hpp"
+#include "pdimpact/solver/lamina_damage.hpp"
 
 namespace pdimpact {
 namespace {
@@ -31,7 +32,11 @@ RunSummary Simulation::run(std::ostream& log) {
   output::remove_previous_output(dir);
   output::FieldWriter fields(dir, nodes_.x, nodes_.volume, nodes_.material, nodes_.region);
   output::HistoryWriter history(dir + "/history.csv", history_columns());
-  ScalarField damage("pdimpact::damage", nodes_.count);
+  const int n = nodes_.count;
+  ScalarField damage("pdimpact::damage", n);
+  const FamilyDamage family_damage{ScalarField("pdimpact::fiber_damage", lamina_ ? n : 0),
+                                   ScalarField("pdimpact::matrix_damage", lamina_ ? n : 0),
+                                   ScalarField("pdimpact::delamination", lamina_ ? n : 0)};
 
   auto snapshot = [&] {
     timers_.time("output", [&] {
@@ -43,6 +48,12 @@ RunSummary Simulation::run(std::ostream& log) {
         if (name == "damage") {
           compute_damage(bond_data(), damage, nodes_.count);
           data.push_back({name, 1, to_host(damage)});
+          if (lamina_) {
+            compute_lamina_damage(*lamina_, family_damage, nodes_.count);
+            data.push_back({"fiber_damage", 1, to_host(family_damage.fiber)});
+            data.push_back({"matrix_damage", 1, to_host(family_damage.matrix)});
+            data.push_back({"delamination", 1, to_host(family_damage.delamination)});
+          }
         }
       }
       fields.write(step_, time_, data);
@@ -145,6 +156,18 @@ RunSummary Simulation::run(std::ostream& log) {
          << "impactor_position_m: " << m.position[0] << " " << m.position[1] << " " << m.position[2]
          << "\n"
          << "impactor_kinetic_energy_J: " << m.kinetic_energy() << "\n";
+  }
+  if (lamina_) {
+    const LaminaDamageSummary d = summarize_lamina_damage(*lamina_, nodes_.x, n, grid_spacing_);
+    text << "broken_fiber_bonds: " << d.fiber_bonds << "\n"
+         << "broken_matrix_bonds: " << d.matrix_bonds << "\n"
+         << "broken_interply_bonds: " << d.interply_bonds << "\n"
+         << "delaminated_area_m2: " << d.delaminated_area << "\n"
+         << "projected_delaminated_area_m2: " << d.projected_delaminated_area << "\n"
+         << "damage_extent_x_m: " << d.damage_extent[0] << "\n"
+         << "damage_extent_y_m: " << d.damage_extent[1] << "\n"
+         << "delamination_extent_x_m: " << d.delamination_extent[0] << "\n"
+         << "delamination_extent_y_m: " << d.delamination_extent[1] << "\n";
   }
   if (short_range_) text << "short_range_rebuilds: " << short_range_->rebuilds() << "\n";
   for (const auto& [phase, seconds] : timers_.seconds()) {

@@ -1,5 +1,6 @@
 #include "pdimpact/family/bond_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pdimpact/core/error.hpp"
@@ -9,7 +10,9 @@ namespace pdimpact {
 namespace {
 
 /// Nodes binned into cubic cells of edge >= horizon: the family of a node lies in the 27 cells
-/// around its own.
+/// around its own. The edge grows where the horizon is small against the node spacing (a
+/// short-range contact distance in a thin-layered laminate), so that there are never many more
+/// cells than nodes: the binning costs O(nodes), however far the body has deformed.
 struct CellGrid {
   double origin[3];
   double inv_cell;
@@ -38,7 +41,10 @@ CellGrid bin_nodes(const VectorField& x, double horizon) {
         KOKKOS_LAMBDA(int i, double& m) { m = x(i, d) > m ? x(i, d) : m; },
         Kokkos::Max<double>(hi[d]));
   }
-  grid.inv_cell = 1.0 / horizon;
+  double box_volume = 1;
+  for (int d = 0; d < 3; ++d) box_volume *= hi[d] - lo[d] + horizon;
+  const double cell = std::max(horizon, std::cbrt(box_volume / n));
+  grid.inv_cell = 1.0 / cell;
   long long cells = 1;
   for (int d = 0; d < 3; ++d) {
     grid.origin[d] = lo[d];

@@ -165,13 +165,14 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
           f = kInterplyBond;
           const auto& cj = by_layer.at({region(j), layer(j)}).constants;
           c = 0.5 * (ci.normal + cj.normal);
-          // Energy equivalence: one vertical bond per dx^2 of interface; a pair at failure stores
-          // c eps^2 |xi| V_i V_j / 2 (linear response), which must equal G dx^2. The shear
-          // micromodulus is the mean over both ends and both in-plane directions.
+          // Energy equivalence: one vertical bond per dx^2 of interface; a pair at failure
+          // stores c eps^2 |xi| V_i V_j / 2 in opening and gamma . S gamma |xi| V_i V_j / 2 in
+          // sliding (linear responses), which must equal G dx^2. Mode I keeps the strain eps_Ic,
+          // mode II the shear energy w_IIc = 2 G_IIc dx^2 / (|xi| V_i V_j) that gamma . S gamma
+          // must reach, so sliding in any direction against any fibre dissipates G_IIc.
           const double pair = r * volume(i) * volume(j);
-          const double shear = 0.25 * (ci.shear13 + ci.shear23 + cj.shear13 + cj.shear23);
           limit_t.push_back(std::sqrt(2 * mat.mode_I_toughness * dx * dx / (c * pair)));
-          limit_c.push_back(std::sqrt(2 * mat.mode_II_toughness * dx * dx / (shear * pair)));
+          limit_c.push_back(2 * mat.mode_II_toughness * dx * dx / pair);
         } else {
           continue;
         }

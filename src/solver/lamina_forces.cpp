@@ -215,8 +215,8 @@ struct LaminaView {
     f[2] += f2;
   }
 
-  /// Pass 2 for node i, interply bonds: normal c_n eps and the co-rotated shear; failure by
-  /// (eps / eps_Ic)^2 + (gamma / gamma_IIc)^2 >= 1.
+  /// Pass 2 for node i, interply bonds: normal c_n eps and the shear in the layer frame;
+  /// failure by (eps / eps_Ic)^2 + gamma . S gamma / w_IIc >= 1 (see lamina_model.cpp).
   template <bool with_rate>
   KOKKOS_INLINE_FUNCTION void interply_forces(int i, double f[3]) const {
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
@@ -238,9 +238,8 @@ struct LaminaView {
       interply_shear(i, j, yy, il, rot, gamma, tau);
       // Limits are infinite where failure is off (No Failure): the ratios are then 0.
       const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
-      const double slide = sqrt_(gamma[0] * gamma[0] + gamma[1] * gamma[1] + gamma[2] * gamma[2]) /
-                           m.limit_compression(b);
-      if (open * open + slide * slide >= 1.0) {
+      const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
+      if (open * open + slide >= 1.0) {
         m.bonds.broken(b) = 1;
         continue;
       }

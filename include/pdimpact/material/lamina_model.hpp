@@ -25,7 +25,7 @@ struct LaminaModel {
   ScalarField micromodulus;    // per bond: C_f, C_m(phi), or c_n (mean of the two ends)
   // Per bond failure limits: fibre e_ft0 / e_fc0; matrix e_mt0 / e_mc0 for bonds across the
   // fibre, +-e_ms0/2 for bonds at 45 degrees (they see half the engineering shear strain);
-  // interply eps_Ic / gamma_IIc of the mixed-mode rule (eps/eps_Ic)^2 + (gamma/gamma_IIc)^2 >= 1.
+  // interply eps_Ic / w_IIc of the mixed-mode rule (eps/eps_Ic)^2 + gamma.S gamma / w_IIc >= 1.
   ScalarField limit_tension, limit_compression;
   ScalarField dilatation;        // per node: k [Pa]
   ScalarField weighted_volume;   // per node: m = sum over in-layer bonds of |xi|^2 V [m^5]

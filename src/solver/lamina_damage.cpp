@@ -1,0 +1,87 @@
+#include "pdimpact/solver/lamina_damage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+namespace pdimpact {
+
+void compute_lamina_damage(const LaminaModel& model, const FamilyDamage& damage, int count) {
+  const LaminaModel m = model;
+  const FamilyDamage d = damage;
+  Kokkos::parallel_for(
+      "pdimpact::lamina_damage", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        int total[4] = {0, 0, 0, 0}, broken[4] = {0, 0, 0, 0};  // indexed by BondFamily
+        for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
+          ++total[m.family(b)];
+          broken[m.family(b)] += m.bonds.broken(b);
+        }
+        auto fraction = [&](int f) {
+          return total[f] > 0 ? static_cast<double>(broken[f]) / total[f] : 0.0;
+        };
+        d.fiber(i) = fraction(kFiberBond);
+        d.matrix(i) = fraction(kMatrixBond);
+        d.delamination(i) = fraction(kInterplyBond);
+      });
+}
+
+namespace {
+
+/// Running x-y bounds of a set of node positions.
+struct Bounds {
+  double low[2] = {std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::infinity()};
+  double high[2] = {-low[0], -low[1]};
+  void add(double px, double py) {
+    low[0] = std::min(low[0], px);
+    low[1] = std::min(low[1], py);
+    high[0] = std::max(high[0], px);
+    high[1] = std::max(high[1], py);
+  }
+  /// Extent along axis a, counting each node's own cell of width dx; 0 when empty.
+  double extent(int a, double dx) const { return high[a] >= low[a] ? high[a] - low[a] + dx : 0; }
+};
+
+}  // namespace
+
+LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const VectorField& x,
+                                            int count, double in_plane_spacing) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.offsets);
+  const auto broken = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.broken);
+  const auto family = Kokkos::create_mirror_view_and_copy(HostSpace(), model.family);
+  const auto xh = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
+  LaminaDamageSummary s;
+  Bounds damaged, delaminated;
+  std::set<std::pair<long long, long long>> columns;  // in-plane cells with a broken interply bond
+  std::int64_t stored[4] = {0, 0, 0, 0};
+  for (int i = 0; i < count; ++i) {
+    bool any = false, delaminated_here = false;
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+      if (!broken(b)) continue;
+      ++stored[family(b)];
+      any = true;
+      delaminated_here = delaminated_here || family(b) == kInterplyBond;
+    }
+    if (any) damaged.add(xh(i, 0), xh(i, 1));
+    if (delaminated_here) {
+      delaminated.add(xh(i, 0), xh(i, 1));
+      columns.insert(
+          {std::llround(xh(i, 0) / in_plane_spacing), std::llround(xh(i, 1) / in_plane_spacing)});
+    }
+  }
+  s.fiber_bonds = stored[kFiberBond] / 2;
+  s.matrix_bonds = stored[kMatrixBond] / 2;
+  s.interply_bonds = stored[kInterplyBond] / 2;
+  const double cell = in_plane_spacing * in_plane_spacing;
+  s.delaminated_area = static_cast<double>(s.interply_bonds) * cell;
+  s.projected_delaminated_area = static_cast<double>(columns.size()) * cell;
+  for (int a = 0; a < 2; ++a) {
+    s.damage_extent[a] = damaged.extent(a, in_plane_spacing);
+    s.delamination_extent[a] = delaminated.extent(a, in_plane_spacing);
+  }
+  return s;
+}
+
+}  // namespace pdimpact
