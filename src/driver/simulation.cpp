@@ -298,7 +298,8 @@ std::size_t Simulation::node_bytes() const {
                           m.fiber_sin, m.softening, m.rate_time, m.theta, m.dilatation_term}) {
       bytes += v.span() * sizeof(double);
     }
-    bytes += m.frame.span() * sizeof(double) + m.interply_begin.span() * sizeof(std::int64_t);
+    bytes += (m.layer.span() + m.frame_stress.span()) * sizeof(double) +
+             m.interply_begin.span() * sizeof(std::int64_t);
   }
   return bytes;
 }

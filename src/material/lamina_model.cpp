@@ -232,7 +232,11 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.theta = ScalarField("pdimpact::lamina_theta", n);
   model.dilatation_term = ScalarField("pdimpact::lamina_dilatation_term", n);
   model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
-  model.frame = Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame", n);
+  model.has_interply =
+      std::any_of(family.begin(), family.end(), [](std::uint8_t f) { return f == kInterplyBond; });
+  model.layer = Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
+  model.frame_stress =
+      Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
   return model;
 }
 

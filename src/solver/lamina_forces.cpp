@@ -1,8 +1,10 @@
 #include "pdimpact/solver/lamina_forces.hpp"
 
 #include <limits>
+#include <type_traits>
 
 #include "pdimpact/core/math.hpp"
+#include "pdimpact/solver/layer_frame.hpp"
 
 namespace pdimpact {
 namespace {
@@ -58,24 +60,10 @@ struct LaminaView {
     m.dilatation_term(i) = mi > 0 ? 2.0 * m.dilatation(i) * theta / mi : 0.0;
     if (mid == end) return;  // no interply bonds: the frame is never read
 
-    double frame[6] = {1, 0, 0, 0, 0, 1};  // reference axes where F is undefined
-    const double det = kxx * kyy - kxy * kxy;
-    if (det > 1e-12 * (kxx + kyy) * (kxx + kyy)) {
-      const double ixx = kyy / det, ixy = -kxy / det, iyy = kxx / det;
-      const double fx[3] = {nx0 * ixx + ny0 * ixy, nx1 * ixx + ny1 * ixy, nx2 * ixx + ny2 * ixy};
-      const double fy[3] = {nx0 * ixy + ny0 * iyy, nx1 * ixy + ny1 * iyy, nx2 * ixy + ny2 * iyy};
-      const double nn[3] = {fx[1] * fy[2] - fx[2] * fy[1], fx[2] * fy[0] - fx[0] * fy[2],
-                            fx[0] * fy[1] - fx[1] * fy[0]};
-      const double lt = sqrt_(fx[0] * fx[0] + fx[1] * fx[1] + fx[2] * fx[2]);
-      const double ln = sqrt_(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-      if (lt > 0 && ln > 0) {
-        for (int d = 0; d < 3; ++d) {
-          frame[d] = fx[d] / lt;
-          frame[3 + d] = nn[d] / ln;
-        }
-      }
-    }
-    for (int q = 0; q < 6; ++q) m.frame(i, q) = frame[q];
+    const double nx[3] = {nx0, nx1, nx2}, ny[3] = {ny0, ny1, ny2};
+    double rec[layer_frame::kSlots];
+    layer_frame::node_frame(kxx, kxy, kyy, nx, ny, rec);
+    for (int q = 0; q < layer_frame::kSlots; ++q) m.layer(i, q) = rec[q];
   }
 
   /// Shear micromodulus tensor (x-y block) of node i: c13 a a^T + c23 b b^T.
@@ -86,48 +74,30 @@ struct LaminaView {
     s[3] = c13 * sn * sn + c23 * c * c;
   }
 
-  /// Interply shear of bond i -> j: the pair's frame R = [u, w, n] (u the mean of the two
-  /// nodes' t, n their mean normal made normal to u, w = n x u: the same from both ends, so the
-  /// forces are equal and opposite, and it turns with any rigid rotation), the tangential
-  /// stretch gamma of the bond in that frame and the shear stress tau = S gamma.
-  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, const double yy[3], double il,
-                                                  double rot[9], double gamma[3],
+  /// The frame of the pair i, j (layer_frame.hpp).
+  KOKKOS_INLINE_FUNCTION layer_frame::PairFrame pair_frame(int i, int j) const {
+    double ti[3], ni[3], tj[3], nj[3];
+    for (int d = 0; d < 3; ++d) {
+      ti[d] = m.layer(i, layer_frame::kT + d);
+      ni[d] = m.layer(i, layer_frame::kN + d);
+      tj[d] = m.layer(j, layer_frame::kT + d);
+      nj[d] = m.layer(j, layer_frame::kN + d);
+    }
+    return layer_frame::pair_frame(ti, ni, tj, nj);
+  }
+
+  /// Interply shear of bond i -> j in the pair frame R = [u, w, n]: the tangential stretch
+  /// gamma = P (R^T Y - xi) / |xi| (P removes the component along xi) and tau = S gamma, S the
+  /// mean of both nodes' shear micromoduli (x-y block; tau has no normal component).
+  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, const layer_frame::PairFrame& p,
+                                                  const double yy[3], double il, double gamma[3],
                                                   double tau[3]) const {
-    double u[3], n[3];
-    for (int d = 0; d < 3; ++d) {
-      u[d] = m.frame(i, d) + m.frame(j, d);
-      n[d] = m.frame(i, 3 + d) + m.frame(j, 3 + d);
-    }
-    const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    const double un = uu > 0 ? (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]) / uu : 0.0;
-    for (int d = 0; d < 3; ++d) n[d] -= un * u[d];
-    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-    if (uu > 0 && nn > 0) {
-      const double iu = 1.0 / sqrt_(uu), in = 1.0 / sqrt_(nn);
-      for (int d = 0; d < 3; ++d) {
-        u[d] *= iu;
-        n[d] *= in;
-      }
-    } else {  // the two frames point opposite ways: fall back to the reference axes
-      for (int d = 0; d < 3; ++d) {
-        u[d] = d == 0;
-        n[d] = d == 2;
-      }
-    }
-    const double w[3] = {n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
-                         n[0] * u[1] - n[1] * u[0]};
-    for (int d = 0; d < 3; ++d) {  // row-major R, columns u, w, n
-      rot[3 * d] = u[d];
-      rot[3 * d + 1] = w[d];
-      rot[3 * d + 2] = n[d];
-    }
-    double local[3], xi[3];
-    for (int d = 0; d < 3; ++d) {
-      local[d] = rot[d] * yy[0] + rot[3 + d] * yy[1] + rot[6 + d] * yy[2];  // R^T Y
-      xi[d] = x(j, d) - x(i, d);
-    }
+    const double local[3] = {layer_frame::dot3(p.u, yy), layer_frame::dot3(p.w, yy),
+                             layer_frame::dot3(p.n, yy)};  // R^T Y
+    double xi[3];
+    for (int d = 0; d < 3; ++d) xi[d] = x(j, d) - x(i, d);
     double g[3] = {local[0] - xi[0], local[1] - xi[1], local[2] - xi[2]};
-    const double along = (g[0] * xi[0] + g[1] * xi[1] + g[2] * xi[2]) * il * il;
+    const double along = layer_frame::dot3(g, xi) * il * il;
     for (int d = 0; d < 3; ++d) gamma[d] = (g[d] - along * xi[d]) * il;
     double si[4], sj[4];
     shear_tensor(i, si);
@@ -167,11 +137,68 @@ struct LaminaView {
     return s;
   }
 
-  /// Pass 2 for node i, in-layer bonds: with A = 2 k theta / m, |xi| / r = 1 / (1 + eps) and
-  /// s = eps / eps_0 for matrix bonds in tension (else 0), the force density
-  /// [c eps / (1 + s) + |xi| (A_i + A_j) + tau c eps-dot] e V_j / r takes one division per bond.
+  /// Pass 2 for node i, interply bonds: normal c_n eps and the shear in the pair frame, with
+  /// failure by (eps / eps_Ic)^2 + gamma . S gamma / w_IIc >= 1 (see lamina_model.cpp). Writes
+  /// these forces to `force` and the node's frame stress Q / V: the shear energy E_p =
+  /// gamma . S gamma |xi| V_i V_j / 2 of a pair has dE/dR = V_i V_j Y (x) tau, which the adjoints
+  /// carry to dE/dF of both nodes (each end computes the same pair values, so no scatter).
   template <bool with_rate>
-  KOKKOS_INLINE_FUNCTION void in_layer_forces(int i, double f[3]) const {
+  KOKKOS_INLINE_FUNCTION void interply_forces(int i, const VectorField& force) const {
+    double f[3] = {0, 0, 0}, gt[3] = {0, 0, 0}, gn[3] = {0, 0, 0};
+    const double vi = volume(i);
+    for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
+      if (m.bonds.broken(b)) continue;
+      const int j = m.bonds.neighbors(b);
+      double yy[3];
+      for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
+      const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
+      if (!(r > 0)) continue;
+      const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
+      double axial = m.micromodulus(b) * eps;
+      if (with_rate) {
+        const double rate = ((v(j, 0) - v(i, 0)) * yy[0] + (v(j, 1) - v(i, 1)) * yy[1] +
+                             (v(j, 2) - v(i, 2)) * yy[2]) *
+                            inv_r * il;
+        axial += 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * rate;
+      }
+      const layer_frame::PairFrame p = pair_frame(i, j);
+      double gamma[3], tau[3];
+      interply_shear(i, j, p, yy, il, gamma, tau);
+      // Limits are infinite where failure is off (No Failure): the ratios are then 0.
+      const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
+      const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
+      if (open * open + slide >= 1.0) {
+        m.bonds.broken(b) = 1;
+        continue;
+      }
+      const double vj = volume(j), scale = axial * vj * inv_r;
+      double gu[3], gw[3], pt[3], pn[3];
+      for (int d = 0; d < 3; ++d) {
+        f[d] += (p.u[d] * tau[0] + p.w[d] * tau[1]) * vj + scale * yy[d];
+        gu[d] = vi * vj * tau[0] * yy[d];
+        gw[d] = vi * vj * tau[1] * yy[d];
+      }
+      layer_frame::pair_frame_adjoint(p, gu, gw, pt, pn);
+      for (int d = 0; d < 3; ++d) {
+        gt[d] += pt[d];
+        gn[d] += pn[d];
+      }
+    }
+    for (int d = 0; d < 3; ++d) force(i, d) = f[d];
+    double rec[layer_frame::kSlots], q[6];
+    for (int k = 0; k < layer_frame::kSlots; ++k) rec[k] = m.layer(i, k);
+    layer_frame::node_frame_adjoint(rec, gt, gn, q);
+    for (int k = 0; k < 6; ++k) m.frame_stress(i, k) = q[k] / vi;
+  }
+
+  /// Pass 3 for node i, in-layer bonds, added to `force`: with A = 2 k theta / m,
+  /// |xi| / r = 1 / (1 + eps) and s = eps / eps_0 for matrix bonds in tension (else 0), the
+  /// bond force density [c eps / (1 + s) + |xi| (A_i + A_j) + tau c eps-dot] e V_j / r takes one
+  /// division per bond. With frames, each bond also carries the frame force
+  /// (Q_i / V_i + Q_j / V_j) xi V_j of the interply shear energy's dependence on F.
+  template <bool with_rate, bool with_frames>
+  KOKKOS_INLINE_FUNCTION void in_layer_forces(int i, const VectorField& force) const {
+    const double* __restrict xp = x.data();
     const double* __restrict yp = y.data();
     const double* __restrict vol = volume.data();
     const double* __restrict inv_length = m.bonds.inv_length.data();
@@ -179,12 +206,16 @@ struct LaminaView {
     const double* __restrict limit_t = m.limit_tension.data();
     const double* __restrict limit_c = m.limit_compression.data();
     const double* __restrict dterm = m.dilatation_term.data();
+    const double* __restrict qp = m.frame_stress.data();
     const std::uint8_t* __restrict family = m.family.data();
     const int* __restrict neighbors = m.bonds.neighbors.data();
     std::uint8_t* __restrict broken = m.bonds.broken.data();
     const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i);
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
+    const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1];
     const double ai = dterm[i], inv_e0 = 1.0 / m.softening(i);
+    double qi[6];
+    for (int k = 0; k < 6; ++k) qi[k] = with_frames ? qp[6 * i + k] : 0.0;
     double f0 = 0, f1 = 0, f2 = 0;
     PDIMPACT_SIMD_SUM3(f0, f1, f2)
     for (std::int64_t b = begin; b < mid; ++b) {
@@ -209,54 +240,17 @@ struct LaminaView {
       f0 += scale * e0;
       f1 += scale * e1;
       f2 += scale * e2;
-    }
-    f[0] += f0;
-    f[1] += f1;
-    f[2] += f2;
-  }
-
-  /// Pass 2 for node i, interply bonds: normal c_n eps and the shear in the layer frame;
-  /// failure by (eps / eps_Ic)^2 + gamma . S gamma / w_IIc >= 1 (see lamina_model.cpp).
-  template <bool with_rate>
-  KOKKOS_INLINE_FUNCTION void interply_forces(int i, double f[3]) const {
-    for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
-      const int j = m.bonds.neighbors(b);
-      double yy[3];
-      for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
-      const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
-      if (!(r > 0)) continue;
-      const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
-      double axial = m.micromodulus(b) * eps;
-      if (with_rate) {
-        const double rate = ((v(j, 0) - v(i, 0)) * yy[0] + (v(j, 1) - v(i, 1)) * yy[1] +
-                             (v(j, 2) - v(i, 2)) * yy[2]) *
-                            inv_r * il;
-        axial += 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * rate;
-      }
-      double rot[9], gamma[3], tau[3];
-      interply_shear(i, j, yy, il, rot, gamma, tau);
-      // Limits are infinite where failure is off (No Failure): the ratios are then 0.
-      const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
-      const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
-      if (open * open + slide >= 1.0) {
-        m.bonds.broken(b) = 1;
-        continue;
-      }
-      const double vj = volume(j), scale = axial * vj * inv_r;
-      for (int d = 0; d < 3; ++d) {
-        f[d] += (rot[3 * d] * tau[0] + rot[3 * d + 1] * tau[1] + rot[3 * d + 2] * tau[2]) * vj +
-                scale * yy[d];
+      if (with_frames) {
+        const double a0 = xp[3 * j] - xi0, a1 = xp[3 * j + 1] - xi1;
+        const double w = alive ? vol[j] : 0.0;
+        f0 += w * ((qi[0] + qp[6 * j]) * a0 + (qi[1] + qp[6 * j + 1]) * a1);
+        f1 += w * ((qi[2] + qp[6 * j + 2]) * a0 + (qi[3] + qp[6 * j + 3]) * a1);
+        f2 += w * ((qi[4] + qp[6 * j + 4]) * a0 + (qi[5] + qp[6 * j + 5]) * a1);
       }
     }
-  }
-
-  template <bool with_rate>
-  KOKKOS_INLINE_FUNCTION void forces(int i, const VectorField& force) const {
-    double f[3] = {0, 0, 0};
-    in_layer_forces<with_rate>(i, f);
-    interply_forces<with_rate>(i, f);
-    for (int d = 0; d < 3; ++d) force(i, d) = f[d];
+    force(i, 0) += f0;
+    force(i, 1) += f1;
+    force(i, 2) += f2;
   }
 
   KOKKOS_INLINE_FUNCTION double energy_density(int i) const {
@@ -270,8 +264,8 @@ struct LaminaView {
       if (!interply(b)) {
         wb = in_layer_potential(b, i, eps);
       } else {
-        double rot[9], gamma[3], tau[3];
-        interply_shear(i, j, s.yy, m.bonds.inv_length(b), rot, gamma, tau);
+        double gamma[3], tau[3];
+        interply_shear(i, j, pair_frame(i, j), s.yy, m.bonds.inv_length(b), gamma, tau);
         wb = 0.5 * m.micromodulus(b) * eps * eps + 0.5 * (gamma[0] * tau[0] + gamma[1] * tau[1]);
       }
       w += 0.5 * wb * length * volume(j);
@@ -291,12 +285,26 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
   if (model.has_rate) {
     Kokkos::parallel_for(
-        "pdimpact::lamina_forces", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.forces<true>(i, force); });
+        "pdimpact::lamina_interply_forces", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.interply_forces<true>(i, force); });
   } else {
     Kokkos::parallel_for(
-        "pdimpact::lamina_forces", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.forces<false>(i, force); });
+        "pdimpact::lamina_interply_forces", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.interply_forces<false>(i, force); });
+  }
+  auto in_layer = [&](auto with_rate, auto with_frames) {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_in_layer_forces", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+          v.in_layer_forces<decltype(with_rate)::value, decltype(with_frames)::value>(i, force);
+        });
+  };
+  using Yes = std::true_type;
+  using No = std::false_type;
+  const bool frames = model.has_interply;
+  if (model.has_rate) {
+    frames ? in_layer(Yes{}, Yes{}) : in_layer(Yes{}, No{});
+  } else {
+    frames ? in_layer(No{}, Yes{}) : in_layer(No{}, No{});
   }
 }
 

@@ -167,22 +167,24 @@ TEST(LaminaModel, MomentumOfFreeLaminate) {
 }
 
 TEST(LaminaModel, ForcesAreTheEnergyGradient) {
-  // Central differences of the total strain energy against the kernel's force, at an interior
-  // node of a non-uniformly deformed stack (in-plane deformation: fibre and matrix bonds with
-  // softening and the dilatation term), for each direction; tolerance 1e-5 of the force scale.
-  // Not checked: the interply shear force leaves out the derivative of the co-rotated frame,
-  // so with through-thickness shear the force is not the exact energy gradient (measured: the
-  // out-of-plane component differs by O(1) of a small force) — objective and momentum
-  // conserving, but not variational.
+  // Central differences of the total strain energy against the kernel's force, for each
+  // direction, at an interior node, a node of the top layer and a node on the plate's edge of a
+  // stack under a non-uniform 3-D deformation: in-plane stretch and shear (fibre and matrix
+  // bonds with softening, the dilatation term), through-thickness shear and bending (interply
+  // normal and shear responses, the frames' own derivatives) and a finite rotation. Tolerance
+  // 1e-6 of the largest force component at the node (the difference step is 1e-9 m; measured
+  // 1e-7). The frame forces show at the edge node, where the frame stress does not cancel over
+  // the family: leaving them out puts its z force 25 % off.
   Simulation sim(
       input::Deck::parse(laminate_deck("[90/45/0/-45]s"), "laminate.xml", *deck_schema()));
-  const int node = centre_node(sim, 3);
-  const double e[3][3] = {{2e-4, 1e-4, 0}, {1e-4, -1.5e-4, 0}, {0, 0, 0}};
+  const double c = std::cos(0.4), s = std::sin(0.4);
   deform(sim, [&](std::array<double, 3> p) {
-    std::array<double, 3> q = p;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) q[a] += e[a][b] * p[b] + 1e-3 * e[a][b] * p[b] * p[0] / 0.01;
-    return q;
+    const double x = p[0] / 0.01, y = p[1] / 0.01;  // 1 cm units
+    std::array<double, 3> q = {
+        p[0] * (1 + 2e-3 + 3e-4 * x * y) + 1e-3 * p[1] + 2e-2 * p[2] * (1 + 0.5 * x),
+        p[1] * (1 - 1e-3) + 5e-4 * p[0] * x - 3e-2 * p[2] * (1 + 0.5 * y),
+        p[2] * (1 + 4e-3) + 1e-3 * p[0] * (x - 0.5 * y) + 2e-4 * p[1]};
+    return std::array<double, 3>{c * q[0] - s * q[2], q[1], s * q[0] + c * q[2]};
   });
   const auto& lam = *sim.lamina();
   auto y = sim.bond_data().y;
@@ -190,27 +192,36 @@ TEST(LaminaModel, ForcesAreTheEnergyGradient) {
     return lamina_strain_energy(lam, sim.nodes().x, y, sim.nodes().volume, sim.nodes().count);
   };
   VectorField f("f", sim.nodes().count);
-  compute_lamina_forces(lam, sim.nodes().x, y, VectorField(), sim.nodes().volume, f,
-                        sim.nodes().count);
+  // Twice: bonds strained past their limits break in the first call (after its first pass
+  // has counted them), so the second sees the same bonds as the energy.
+  for (int pass = 0; pass < 2; ++pass) {
+    compute_lamina_forces(lam, sim.nodes().x, y, VectorField(), sim.nodes().volume, f,
+                          sim.nodes().count);
+  }
   auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
   auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
-  const double h = 1e-9;
-  double scale = 0;
-  for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
-  for (int d = 0; d < 3; ++d) {
-    auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
-    const double y0 = hy(node, d);
-    hy(node, d) = y0 + h;
-    Kokkos::deep_copy(y, hy);
-    const double up = energy();
-    hy(node, d) = y0 - h;
-    Kokkos::deep_copy(y, hy);
-    const double down = energy();
-    hy(node, d) = y0;
-    Kokkos::deep_copy(y, hy);
-    const double gradient_force = -(up - down) / (2 * h) / hv(node);
-    std::printf("direction %d: kernel %.6e, -dE/dy %.6e\n", d, hf(node, d), gradient_force);
-    EXPECT_NEAR(hf(node, d), gradient_force, 1e-5 * scale) << d;
+  const int interior = centre_node(sim, 3), top = centre_node(sim, 0);
+  const int edge = 0;  // the lattice's first node: a corner of the bottom layer
+  for (int node : {interior, top, edge}) {
+    const double h = 1e-9;
+    double scale = 0;
+    for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
+    for (int d = 0; d < 3; ++d) {
+      auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
+      const double y0 = hy(node, d);
+      hy(node, d) = y0 + h;
+      Kokkos::deep_copy(y, hy);
+      const double up = energy();
+      hy(node, d) = y0 - h;
+      Kokkos::deep_copy(y, hy);
+      const double down = energy();
+      hy(node, d) = y0;
+      Kokkos::deep_copy(y, hy);
+      const double gradient_force = -(up - down) / (2 * h) / hv(node);
+      std::printf("node %d direction %d: kernel %.8e, -dE/dy %.8e\n", node, d, hf(node, d),
+                  gradient_force);
+      EXPECT_NEAR(hf(node, d), gradient_force, 1e-6 * scale) << node << " " << d;
+    }
   }
 }
 

@@ -34,11 +34,13 @@ struct LaminaModel {
   ScalarField softening;             // per node: eps_0 of the matrix softening
   ScalarField rate_time;             // per node: tau of the rate term D eps-dot = tau c eps-dot
   bool has_rate = false;             // some node has tau > 0
+  bool has_interply = false;         // some layers are bonded (frames and frame forces)
   ScalarField theta;                 // scratch: in-layer dilatation
   ScalarField dilatation_term;       // scratch: 2 k theta / m, the dilatation's bond force scale
-  // Scratch: the node's layer frame, unit vectors along the deformed laminate x axis and the
-  // deformed layer normal (see lamina_forces.hpp).
-  Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame;
+  // Scratch: each node's layer frame record (solver/layer_frame.hpp) and frame stress
+  // Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
+  Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace> layer;
+  Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_stress;
 
   struct LayerReport {
     std::string region;

@@ -1,0 +1,147 @@
+#pragma once
+// Layer frames of the interply shear (model in lamina_forces.hpp) and their derivatives.
+//
+// A node's frame comes from the gradient of its intact in-layer bonds, F = N K^-1 (3 x 2: the
+// layer's reference axes x, y to the current configuration): t = F e_x / |F e_x| and
+// n = c / |c| with c = F e_x x F e_y. A pair's frame is R = [u, w, n'] with u = (t_i + t_j) /
+// |t_i + t_j|, n' the normalised part of n_i + n_j normal to u, and w = n' x u. Everything
+// turns with a rigid rotation (objective) and the pair frame is the same from both ends.
+//
+// The interply shear energy depends on the frames, so the exact force includes their
+// derivatives: the adjoints below carry dE/du, dE/dw of a pair back to dE/dt and dE/dn of its
+// nodes, and those to dE/dF of each node; the kernels turn dE/dF into forces on the node's
+// in-layer family (as in correspondence models).
+#include "pdimpact/core/math.hpp"
+
+namespace pdimpact::layer_frame {
+
+/// Per-node record (a row of LaminaModel::layer): t, n, F e_x, F e_y, 1/|F e_x|, 1/|c| and
+/// K^-1 (xx, xy, yy). A node whose F is undefined gets t = e_x, n = e_z and zero lengths and
+/// K^-1: a constant frame, whose derivatives vanish.
+enum Slot : int { kT = 0, kN = 3, kFx = 6, kFy = 9, kInvFx = 12, kInvC = 13, kKinv = 14 };
+constexpr int kSlots = 17;
+
+KOKKOS_INLINE_FUNCTION double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+KOKKOS_INLINE_FUNCTION void cross3(const double a[3], const double b[3], double c[3]) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+/// g minus its component along the unit vector e, scaled by s: the adjoint of normalisation.
+KOKKOS_INLINE_FUNCTION void reject3(const double g[3], const double e[3], double s, double out[3]) {
+  const double ge = dot3(g, e);
+  for (int d = 0; d < 3; ++d) out[d] = (g[d] - ge * e[d]) * s;
+}
+
+/// Fills the node record from the sums K = sum xi xi^T V (x-y) and N = sum Y xi^T V.
+KOKKOS_INLINE_FUNCTION void node_frame(double kxx, double kxy, double kyy, const double nx[3],
+                                       const double ny[3], double rec[kSlots]) {
+  for (int q = 0; q < kSlots; ++q) rec[q] = 0;
+  rec[kT] = 1;
+  rec[kN + 2] = 1;
+  const double det = kxx * kyy - kxy * kxy;
+  if (!(det > 1e-12 * (kxx + kyy) * (kxx + kyy))) return;
+  const double ixx = kyy / det, ixy = -kxy / det, iyy = kxx / det;
+  double fx[3], fy[3], c[3];
+  for (int d = 0; d < 3; ++d) {
+    fx[d] = nx[d] * ixx + ny[d] * ixy;
+    fy[d] = nx[d] * ixy + ny[d] * iyy;
+  }
+  cross3(fx, fy, c);
+  const double lt = sqrt_(dot3(fx, fx)), lc = sqrt_(dot3(c, c));
+  if (!(lt > 0 && lc > 0)) return;
+  for (int d = 0; d < 3; ++d) {
+    rec[kT + d] = fx[d] / lt;
+    rec[kN + d] = c[d] / lc;
+    rec[kFx + d] = fx[d];
+    rec[kFy + d] = fy[d];
+  }
+  rec[kInvFx] = 1 / lt;
+  rec[kInvC] = 1 / lc;
+  rec[kKinv] = ixx;
+  rec[kKinv + 1] = ixy;
+  rec[kKinv + 2] = iyy;
+}
+
+struct PairFrame {
+  double u[3], w[3], n[3];
+  double nsum[3];       // n_i + n_j
+  double inv_t, inv_m;  // 1/|t_i + t_j|, 1/|normal part of nsum|; 0 for a constant frame
+};
+
+/// The pair frame from the two node records (pointers to their t, then n).
+KOKKOS_INLINE_FUNCTION PairFrame pair_frame(const double ti[3], const double ni[3],
+                                            const double tj[3], const double nj[3]) {
+  PairFrame p;
+  double ts[3], m[3];
+  for (int d = 0; d < 3; ++d) {
+    ts[d] = ti[d] + tj[d];
+    p.nsum[d] = ni[d] + nj[d];
+  }
+  const double tt = dot3(ts, ts);
+  const double along = tt > 0 ? dot3(ts, p.nsum) / tt : 0.0;
+  for (int d = 0; d < 3; ++d) m[d] = p.nsum[d] - along * ts[d];
+  const double mm = dot3(m, m);
+  if (tt > 0 && mm > 0) {
+    p.inv_t = 1 / sqrt_(tt);
+    p.inv_m = 1 / sqrt_(mm);
+    for (int d = 0; d < 3; ++d) {
+      p.u[d] = ts[d] * p.inv_t;
+      p.n[d] = m[d] * p.inv_m;
+    }
+  } else {  // the two frames point opposite ways: the reference axes, held constant
+    p.inv_t = p.inv_m = 0;
+    for (int d = 0; d < 3; ++d) {
+      p.u[d] = d == 0;
+      p.n[d] = d == 2;
+    }
+  }
+  cross3(p.n, p.u, p.w);
+  return p;
+}
+
+/// From dE/du and dE/dw of a pair (dE/dn' = 0: the shear stress has no normal component) to
+/// dE/d(t_i + t_j) and dE/d(n_i + n_j).
+KOKKOS_INLINE_FUNCTION void pair_frame_adjoint(const PairFrame& p, const double gu[3],
+                                               const double gw[3], double gt[3], double gn[3]) {
+  if (p.inv_t == 0) {
+    for (int d = 0; d < 3; ++d) gt[d] = gn[d] = 0;
+    return;
+  }
+  // w = n' x u
+  double g_u[3], g_n[3], t[3];
+  cross3(gw, p.n, t);
+  for (int d = 0; d < 3; ++d) g_u[d] = gu[d] + t[d];
+  cross3(p.u, gw, g_n);
+  // n' = m / |m|, m = nsum - (nsum . u) u
+  double g_m[3];
+  reject3(g_n, p.n, p.inv_m, g_m);
+  const double um = dot3(p.u, g_m), un = dot3(p.nsum, p.u);
+  for (int d = 0; d < 3; ++d) {
+    gn[d] = g_m[d] - um * p.u[d];
+    g_u[d] -= um * p.nsum[d] + un * g_m[d];
+  }
+  // u = ts / |ts|
+  reject3(g_u, p.u, p.inv_t, gt);
+}
+
+/// From dE/dt and dE/dn of a node to Q = dE/dF K^-1 (3 x 2, row-major), the tensor whose
+/// contraction with a bond's xi gives the frame forces (zero for a constant frame).
+KOKKOS_INLINE_FUNCTION void node_frame_adjoint(const double rec[kSlots], const double gt[3],
+                                               const double gn[3], double q[6]) {
+  double g_fx[3], g_fy[3], g_c[3], t[3];
+  reject3(gt, rec + kT, rec[kInvFx], g_fx);
+  reject3(gn, rec + kN, rec[kInvC], g_c);
+  cross3(rec + kFy, g_c, t);  // c = fx x fy
+  for (int d = 0; d < 3; ++d) g_fx[d] += t[d];
+  cross3(g_c, rec + kFx, g_fy);
+  const double ixx = rec[kKinv], ixy = rec[kKinv + 1], iyy = rec[kKinv + 2];
+  for (int d = 0; d < 3; ++d) {
+    q[2 * d] = g_fx[d] * ixx + g_fy[d] * ixy;
+    q[2 * d + 1] = g_fx[d] * ixy + g_fy[d] * iyy;
+  }
+}
+
+}  // namespace pdimpact::layer_frame
