@@ -65,6 +65,12 @@ add_test(NAME cli_delamination_mode_I
 add_test(NAME cli_delamination_mode_II
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_delamination.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/delamination/mode_II.xml ${CMAKE_CURRENT_BINARY_DIR}/mode_II 3.52)
+add_test(NAME cli_coupon_off_axis_30
+  COMMAND ${PDIMPACT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/laminate_curves.py
+          $<TARGET_FILE:pdimpact> off-axis ${CMAKE_CURRENT_BINARY_DIR}/fig5 --check)
+add_test(NAME cli_coupon_strain_rates
+  COMMAND ${PDIMPACT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/laminate_curves.py
+          $<TARGET_FILE:pdimpact> rates ${CMAKE_CURRENT_BINARY_DIR}/fig5 --check)
 add_test(NAME cli_threads_1_vs_2_laminate
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_laminate)

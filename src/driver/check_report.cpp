@@ -78,8 +78,14 @@ void Simulation::print_check(std::ostream& os) const {
      << "  horizon:               " << format(horizon_, units::kLength) << " = "
      << horizon_ / grid_spacing_ << " grid spacings\n";
   for (const auto& r : regions_) {
-    os << "  region " << r.name << ": " << r.counts[0] << " x " << r.counts[1] << " x "
-       << r.counts[2] << " nodes, spacing " << format(r.spacing[0], units::kLength) << ", "
+    os << "  region " << r.name << ": ";
+    if (r.rotated()) {
+      os << r.nodes_per_layer() << " x " << r.counts[2] << " nodes (lattice turned "
+         << r.lattice_angle * 180 / 3.14159265358979323846 << " deg)";
+    } else {
+      os << r.counts[0] << " x " << r.counts[1] << " x " << r.counts[2] << " nodes";
+    }
+    os << ", spacing " << format(r.spacing[0], units::kLength) << ", "
        << format(r.spacing[1], units::kLength) << ", " << format(r.spacing[2], units::kLength)
        << (r.laminate >= 0
                ? ", laminate " + laminates_[r.laminate].name + " of " + laminae_[r.material].name

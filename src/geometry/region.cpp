@@ -36,7 +36,13 @@ input::SchemaPtr region_schema() {
       "each node carries its layer's fibre angle.");
   in_plane(*laminate)
       .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
-      .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1));
+      .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1))
+      .real("Lattice Angle",
+            "Turns the in-plane lattice about z by this many degrees, so that fibres at any angle "
+            "(layup angle minus this one a multiple of 45) lie along lattice bonds; the plate "
+            "keeps its rectangle, filled with the lattice points inside it (Length and Width then "
+            "need not be whole numbers of grid spacings)",
+            "0", Range{-90.0, 90.0, true, true});
   auto region = std::make_shared<Schema>("One block of nodes of one material.");
   region->text("Material", "Name of the material (a sublist of Materials); Box and Plate only", "")
       .variant("Shape", "Lattice generator",
@@ -58,6 +64,30 @@ int whole_count(const input::Section& s, const std::string& name, double extent,
   }
   return static_cast<int>(rounded);
 }
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// The points of a square lattice of spacing h turned by `angle` about the plate's centre
+/// (cell-centred, so symmetric about it) that lie inside the length x width rectangle, in
+/// lattice order (along the turned x axis fastest).
+std::vector<std::array<double, 2>> rotated_lattice(const std::array<double, 3>& center,
+                                                   double length, double width, double angle,
+                                                   double h) {
+  const double c = std::cos(angle), sn = std::sin(angle);
+  const int reach = static_cast<int>(std::ceil(0.5 * std::hypot(length, width) / h)) + 1;
+  std::vector<std::array<double, 2>> points;
+  for (int j = -reach; j < reach; ++j) {
+    for (int i = -reach; i < reach; ++i) {
+      const double a = (i + 0.5) * h, b = (j + 0.5) * h;
+      const double px = c * a - sn * b, py = sn * a + c * b;
+      if (std::fabs(px) < 0.5 * length && std::fabs(py) < 0.5 * width) {
+        points.push_back({center[0] + px, center[1] + py});
+      }
+    }
+  }
+  return points;
+}
+
 }  // namespace
 
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
@@ -86,11 +116,20 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
     const double length = s.quantity("Length", units::kLength),
                  width = s.quantity("Width", units::kLength);
     r.lower = {center[0] - 0.5 * length, center[1] - 0.5 * width, center[2] - 0.5 * thickness};
+    const double thinnest = *std::min_element(r.layer_thickness.begin(), r.layer_thickness.end());
+    r.lattice_angle = s.real("Lattice Angle") * kPi / 180;
+    if (r.lattice_angle != 0) {
+      r.rotated_points = rotated_lattice(center, length, width, r.lattice_angle, grid_spacing);
+      if (r.rotated_points.empty()) s.fail("Length", "the plate holds no lattice point");
+      r.plate_size = {length, width};
+      r.counts = {0, 0, static_cast<int>(r.layer_thickness.size())};
+      r.spacing = {grid_spacing, grid_spacing, thinnest};
+      return r;
+    }
     r.counts = {whole_count(s, "Length", length, grid_spacing),
                 whole_count(s, "Width", width, grid_spacing),
                 static_cast<int>(r.layer_thickness.size())};
-    r.spacing = {length / r.counts[0], width / r.counts[1],
-                 *std::min_element(r.layer_thickness.begin(), r.layer_thickness.end())};
+    r.spacing = {length / r.counts[0], width / r.counts[1], thinnest};
     return r;
   }
   if (s.text("Material").empty())
@@ -169,16 +208,24 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
       const double z = laminate ? z_above - 0.5 * thickness : g.lower[2] + (k + 0.5) * g.spacing[2];
       z_above -= thickness;
       const double cell_volume = g.spacing[0] * g.spacing[1] * thickness;
+      auto place = [&](double px, double py) {
+        x(n, 0) = px;
+        x(n, 1) = py;
+        x(n, 2) = z;
+        volume(n) = cell_volume;
+        material(n) = g.material;
+        region(n) = static_cast<int>(r);
+        layer(n) = laminate ? k : -1;
+        angle(n) = laminate ? g.layer_angle[k] : 0.0;
+        ++n;
+      };
+      if (g.rotated()) {
+        for (const auto& p : g.rotated_points) place(p[0], p[1]);
+        continue;
+      }
       for (int j = 0; j < g.counts[1]; ++j) {
-        for (int i = 0; i < g.counts[0]; ++i, ++n) {
-          x(n, 0) = g.lower[0] + (i + 0.5) * g.spacing[0];
-          x(n, 1) = g.lower[1] + (j + 0.5) * g.spacing[1];
-          x(n, 2) = z;
-          volume(n) = cell_volume;
-          material(n) = g.material;
-          region(n) = static_cast<int>(r);
-          layer(n) = laminate ? k : -1;
-          angle(n) = laminate ? g.layer_angle[k] : 0.0;
+        for (int i = 0; i < g.counts[0]; ++i) {
+          place(g.lower[0] + (i + 0.5) * g.spacing[0], g.lower[1] + (j + 0.5) * g.spacing[1]);
         }
       }
     }

@@ -173,7 +173,8 @@ Calibration calibrate(const FamilyGeometry& g, const LaminaMaterial& material) {
   if (!solve(system, rhs)) {
     cal.note =
         "the in-layer family cannot separate fibre, matrix and dilatation constants (no "
-        "lattice bond along the fibre? fibre angles must be multiples of 45 degrees)";
+        "lattice bond along the fibre? the fibre angle less the region's Lattice Angle must be a "
+        "multiple of 45 degrees)";
     return cal;
   }
   cal.solved = true;

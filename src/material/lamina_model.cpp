@@ -92,8 +92,9 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
       const std::pair<long, long> key{std::lround(g.layer_thickness[k] * 1e12),
                                       std::lround(g.layer_angle[k] * 1e9)};
       if (!cache.count(key)) {
+        // The calibration works in the lattice's frame: the fibre relative to the lattice.
         const lamina_model::FamilyGeometry family{g.spacing[0], g.layer_thickness[k], horizon,
-                                                  g.layer_angle[k]};
+                                                  g.layer_angle[k] - g.lattice_angle};
         const auto cal = lamina_model::calibrate(family, laminae[g.material]);
         if (!cal.solved || !cal.positive || !cal.definite) {
           throw InputError(file, "Regions/" + g.name,

@@ -20,9 +20,11 @@ struct LaminaView {
     return m.family(b) == kInterplyBond;
   }
 
-  /// Pass 1 for node i: theta_i, 2 k_i theta_i / m_i, and where the node has interply bonds
-  /// its layer frame: with the in-layer gradient F = (sum Y (x) xi V)(sum xi (x) xi V)^-1 (x-y
-  /// block), t = F e_x / |F e_x| and n = F e_x x F e_y / |F e_x x F e_y|.
+  /// Pass 1 for node i: theta_i, the dilatation's force scale 2 k_i (theta_i + tau_i
+  /// theta-dot_i) / m_i (the rate term acts on the dilatation too, so that the viscous stress
+  /// is tau C eps-dot with the full elastic C), and where the node has interply bonds its layer
+  /// frame from the in-layer gradient F = (sum Y (x) xi V)(sum xi (x) xi V)^-1 (x-y block).
+  template <bool with_rate>
   KOKKOS_INLINE_FUNCTION void kinematics(int i) const {
     const double* __restrict xp = x.data();
     const double* __restrict yp = y.data();
@@ -34,7 +36,7 @@ struct LaminaView {
                        end = m.bonds.offsets(i + 1);
     const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1], xi2 = xp[3 * i + 2];
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
-    double dil = 0, kxx = 0, kxy = 0, kyy = 0;
+    double dil = 0, dil_rate = 0, kxx = 0, kxy = 0, kyy = 0;
     double nx0 = 0, nx1 = 0, nx2 = 0, ny0 = 0, ny1 = 0, ny2 = 0;
     for (std::int64_t b = begin; b < mid; ++b) {
       const std::size_t j = neighbors[b];
@@ -44,6 +46,12 @@ struct LaminaView {
       const double w = broken[b] ? 0.0 : vol[j];
       // |xi| (r - |xi|) = (xi . xi)(r / |xi| - 1): no division per bond.
       dil += (a0 * a0 + a1 * a1 + a2 * a2) * (r * inv_length[b] - 1.0) * w;
+      if (with_rate && r > 0) {
+        const double rate =
+            ((v(j, 0) - v(i, 0)) * e0 + (v(j, 1) - v(i, 1)) * e1 + (v(j, 2) - v(i, 2)) * e2) *
+            inv_length[b] / r;
+        dil_rate += (a0 * a0 + a1 * a1 + a2 * a2) * rate * w;
+      }
       kxx += a0 * a0 * w;
       kxy += a0 * a1 * w;
       kyy += a1 * a1 * w;
@@ -57,7 +65,9 @@ struct LaminaView {
     const double mi = m.weighted_volume(i);
     const double theta = mi > 0 ? 2.0 * dil / mi : 0.0;
     m.theta(i) = theta;
-    m.dilatation_term(i) = mi > 0 ? 2.0 * m.dilatation(i) * theta / mi : 0.0;
+    const double rate_theta = with_rate && mi > 0 ? 2.0 * dil_rate / mi : 0.0;
+    m.dilatation_term(i) =
+        mi > 0 ? 2.0 * m.dilatation(i) * (theta + m.rate_time(i) * rate_theta) / mi : 0.0;
     if (mid == end) return;  // no interply bonds: the frame is never read
 
     const double nx[3] = {nx0, nx1, nx2}, ny[3] = {ny0, ny1, ny2};
@@ -280,9 +290,15 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
                            const VectorField& velocity, const ScalarField& volume,
                            const VectorField& force, int count) {
   const LaminaView v{model, x, y, volume, model.has_rate ? velocity : VectorField()};
-  Kokkos::parallel_for(
-      "pdimpact::lamina_kinematics", NodeRange(0, count),
-      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+  if (model.has_rate) {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_kinematics", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.kinematics<true>(i); });
+  } else {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_kinematics", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.kinematics<false>(i); });
+  }
   if (model.has_rate) {
     Kokkos::parallel_for(
         "pdimpact::lamina_interply_forces", NodeRange(0, count),
@@ -314,7 +330,7 @@ void compute_lamina_energy_density(const LaminaModel& model, const VectorField& 
   const LaminaView v{model, x, y, volume, VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
-      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+      KOKKOS_LAMBDA(int i) { v.kinematics<false>(i); });
   Kokkos::parallel_for(
       "pdimpact::lamina_energy", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { energy(i) = v.energy_density(i); });

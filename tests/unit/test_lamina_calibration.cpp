@@ -102,7 +102,8 @@ TEST(LaminaCalibration, OffLatticeFibreAngleIsRefused) {
   const FamilyGeometry g{0.141 * kInch, 0.0216 * kInch, 2.015 * 0.141 * kInch, 30 * kPi / 180};
   const Calibration c = calibrate(g, im7());
   EXPECT_FALSE(c.solved);
-  EXPECT_NE(c.note.find("multiples of 45 degrees"), std::string::npos) << c.note;
+  EXPECT_NE(c.note.find("Lattice Angle must be a multiple of 45 degrees"), std::string::npos)
+      << c.note;
 }
 
 }  // namespace

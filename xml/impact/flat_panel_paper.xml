@@ -55,7 +55,11 @@
     <Parameter name="Position" type="string" value="0 0 1.15 in"/>
     <Parameter name="Velocity" type="string" value="0 0 -356 ft/s"/>
   </ParameterList>
-  <ParameterList name="Short-Range Forces"/>
+  <!-- A skin of twice the contact distance: few pairs between the thin layers, and a rebuild
+       every few tens of steps instead of every few. -->
+  <ParameterList name="Short-Range Forces">
+    <Parameter name="Skin Factor" type="double" value="2"/>
+  </ParameterList>
   <ParameterList name="Ballistic Limit">
     <Parameter name="Lower Velocity" type="string" value="250 ft/s"/>
     <Parameter name="Upper Velocity" type="string" value="500 ft/s"/>

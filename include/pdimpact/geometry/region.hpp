@@ -23,8 +23,19 @@ struct Region {
   // Laminate regions, per node layer from the top: thickness and fibre angle.
   std::vector<double> layer_thickness;
   std::vector<double> layer_angle;
+  // Laminate regions on a lattice turned by lattice_angle about z [rad] (so that fibres at any
+  // angle can lie along a lattice direction): the in-plane node positions of every layer, the
+  // lattice points inside the plate's rectangle. Empty for axis-aligned lattices, which fill
+  // counts[0] x counts[1] x counts[2].
+  double lattice_angle = 0;
+  std::vector<std::array<double, 2>> rotated_points;
+  std::array<double, 2> plate_size{};  // x, y extents of a rotated-lattice plate [m]
 
-  long long node_count() const { return 1LL * counts[0] * counts[1] * counts[2]; }
+  bool rotated() const { return !rotated_points.empty(); }
+  long long nodes_per_layer() const {
+    return rotated() ? static_cast<long long>(rotated_points.size()) : 1LL * counts[0] * counts[1];
+  }
+  long long node_count() const { return nodes_per_layer() * counts[2]; }
   /// Size along axis d [m].
   double extent(int d) const {
     if (d == 2 && laminate >= 0) {
@@ -32,7 +43,7 @@ struct Region {
       for (double layer : layer_thickness) t += layer;
       return t;
     }
-    return counts[d] * spacing[d];
+    return rotated() ? plate_size[d] : counts[d] * spacing[d];
   }
 };
 

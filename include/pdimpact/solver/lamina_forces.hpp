@@ -20,7 +20,8 @@
 namespace pdimpact {
 
 /// Overwrites `force` with the bond force densities; `velocity` feeds the rate term
-/// tau c eps-dot of fibre, matrix and interply-normal responses (eps-dot from the relative
+/// tau c eps-dot of fibre, matrix and interply-normal responses and tau k theta-dot of the
+/// dilatation (eps-dot from the relative
 /// velocity along the deformed bond).
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const VectorField& velocity, const ScalarField& volume,
