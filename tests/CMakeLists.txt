@@ -71,6 +71,9 @@ add_test(NAME cli_coupon_off_axis_30
 add_test(NAME cli_coupon_strain_rates
   COMMAND ${PDIMPACT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/laminate_curves.py
           $<TARGET_FILE:pdimpact> rates ${CMAKE_CURRENT_BINARY_DIR}/fig5 --check)
+add_test(NAME cli_hertz_indentation
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_hertz.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/verification/hertz_sphere.xml ${CMAKE_CURRENT_BINARY_DIR}/hertz)
 add_test(NAME cli_threads_1_vs_2_laminate
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_laminate)

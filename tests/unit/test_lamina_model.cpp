@@ -4,6 +4,7 @@
 //    (relative 1e-4: the softening and finite-strain terms are O(1e-5) at these strains; measured
 //    1e-7). Stacks of one angle: where adjacent layers differ, an interply bond's shear
 //    micromoduli are the mean of its two ends' (a 0/90 interface is 0.09 % stiffer in shear).
+//    Also fibres at 30 and -60 degrees on a lattice turned by 30 degrees (Lattice Angle).
 // 2. Objectivity: a 30 degree rigid rotation plus translation gives forces below 1e-8 of those
 //    of a 1e-3 stretch.
 // 3. Linear momentum of a free, spinning, expanding laminate is conserved to round-off.
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "deck_text.hpp"
 #include "pdimpact/driver/simulation.hpp"
@@ -24,7 +26,8 @@ using test::param;
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string laminate_deck(const std::string& layup, const std::string& extra = "") {
+std::string laminate_deck(const std::string& layup, const std::string& extra = "",
+                          const std::string& lattice_angle = "0") {
   return list(
       "pdimpact",
       list("Discretization", param("Grid Spacing", "0.141 in") + param("Horizon", "2.015 dx")) +
@@ -33,9 +36,9 @@ std::string laminate_deck(const std::string& layup, const std::string& extra = "
           list("Laminates", list("stack", param("Material", "IM7") + param("Layup", layup) +
                                               param("Ply Thickness", "0.0216 in") +
                                               param("Sublaminates", "8", "int"))) +
-          list("Regions",
-               list("panel", param("Shape", "Laminate") + param("Laminate", "stack") +
-                                 param("Length", "2.82 in") + param("Width", "2.82 in"))) +
+          list("Regions", list("panel", param("Shape", "Laminate") + param("Laminate", "stack") +
+                                            param("Length", "2.82 in") + param("Width", "2.82 in") +
+                                            param("Lattice Angle", lattice_angle, "double"))) +
           extra + list("Solver", param("Number of Steps", "200", "int")) +
           list("Output", param("Snapshots", "0", "int")));
 }
@@ -68,8 +71,12 @@ int centre_node(const Simulation& sim, int layer) {
 }
 
 TEST(LaminaModel, InteriorEnergyMatchesCalibratedStiffness) {
-  for (const char* layup : {"[0]8", "[45]8", "[90]8", "[-45]8"}) {
-    Simulation sim(input::Deck::parse(laminate_deck(layup), "laminate.xml", *deck_schema()));
+  // The last two: fibres at 30 and -60 degrees on a lattice turned by 30 (Lattice Angle).
+  const std::pair<const char*, double> cases[] = {{"[0]8", 0},   {"[45]8", 0},  {"[90]8", 0},
+                                                  {"[-45]8", 0}, {"[30]8", 30}, {"[-60]8", 30}};
+  for (const auto& [layup, lattice_deg] : cases) {
+    Simulation sim(input::Deck::parse(laminate_deck(layup, "", std::to_string(lattice_deg)),
+                                      "laminate.xml", *deck_schema()));
     const int node = centre_node(sim, 3);
     const double e[3][3] = {
         {2e-7, 1e-7, -0.5e-7}, {1e-7, -1.5e-7, 0.8e-7}, {-0.5e-7, 0.8e-7, 1e-7}};
@@ -98,7 +105,7 @@ TEST(LaminaModel, InteriorEnergyMatchesCalibratedStiffness) {
     }
     ASSERT_NE(cal, nullptr);
     const lamina_model::FamilyGeometry g{0.141 * 0.0254, 0.0216 * 0.0254, 2.015 * 0.141 * 0.0254,
-                                         angle(node)};
+                                         angle(node) - lattice_deg * kPi / 180};
     // Strain in the fibre frame: rotate the in-plane axes by the fibre angle.
     const double c = std::cos(angle(node)), s = std::sin(angle(node));
     const double rot[3][3] = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};

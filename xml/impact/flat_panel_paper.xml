@@ -14,6 +14,10 @@
   <ParameterList name="Materials">
     <ParameterList name="IM7_8552">
       <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
+      <!-- The rate term's tau (D = tau x stiffness): the paper gives no D, so it is the one
+           parameter calibrated here, on this flat panel's V50 (as the paper calibrated on the
+           unconfigured panel); the skin-stringer deck takes the same value. -->
+      <Parameter name="Rate Time" type="string" value="0.16 us"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">
@@ -61,9 +65,7 @@
     <Parameter name="Skin Factor" type="double" value="2"/>
   </ParameterList>
   <ParameterList name="Ballistic Limit">
-    <Parameter name="Lower Velocity" type="string" value="250 ft/s"/>
-    <Parameter name="Upper Velocity" type="string" value="500 ft/s"/>
-    <Parameter name="Tolerance" type="string" value="15 ft/s"/>
+    <Parameter name="Velocities" type="string" value="330 350 370 390 ft/s"/>
   </ParameterList>
   <ParameterList name="Solver">
     <Parameter name="End Time" type="string" value="4 ms"/>
