@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
-"""Issue 4 tests 4-5 on the quick impact deck (xml/impact/pmb_plate_quick.xml):
-- the ball rebounds at 10 m/s and perforates at 120 m/s (pdimpact run, summary.txt);
-- `pdimpact v50` with a listed series writes its table, V50 bracket, fit and plots.
+"""Issue 4 tests on a quick impact deck (xml/impact/pmb_plate_quick.xml,
+xml/impact/flat_panel_quick.xml):
+- the impactor rebounds at a low speed and perforates at a high one (pdimpact run, summary.txt);
+- with --series, `pdimpact v50` on those two speeds writes its table, V50 bracket (their middle),
+  fit and plots.
 
-usage: check_impact_outcomes.py <pdimpact> <deck> <work directory>
+usage: check_impact_outcomes.py <pdimpact> <deck> <work directory> <low> <high> [--series]
+       (speeds in m/s; they replace the deck's impactor velocity "0 0 -<v> <unit>")
 """
+import re
 import csv
 import os
 import subprocess
@@ -18,14 +22,20 @@ def summary(path):
 
 def main():
     exe, deck, work = sys.argv[1:4]
+    low, high = float(sys.argv[4]), float(sys.argv[5])
     os.makedirs(work, exist_ok=True)
-    text = open(deck).read()
-    assert "0 0 -60 m/s" in text, "the quick deck's impactor velocity changed"
+    # Variants live in the work directory: included files keep pointing at the deck's own.
+    deck_dir = os.path.dirname(os.path.abspath(deck))
+    text = re.sub(r'(name="File" type="string" value=")([^"/][^"]*)"',
+                  lambda m: m.group(1) + os.path.join(deck_dir, m.group(2)) + '"', open(deck).read())
+    velocity = re.search(r'name="Velocity" type="string" value="(0 0 -[0-9.]+ [a-z/]+)"', text)
+    assert velocity, "the deck's impactor does not fly along -z"
+    with_speed = lambda v: text.replace(velocity.group(1), f"0 0 -{v:g} m/s")
     env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
-    for speed, expected in ((10, "rebound"), (120, "perforation")):
-        variant = os.path.join(work, f"quick_{speed}.xml")
+    for speed, expected in ((low, "rebound"), (high, "perforation")):
+        variant = os.path.join(work, f"quick_{speed:g}.xml")
         with open(variant, "w") as f:
-            f.write(text.replace("0 0 -60 m/s", f"0 0 -{speed} m/s"))
+            f.write(with_speed(speed))
         out = os.path.join(work, f"run_{speed}")
         subprocess.run([exe, "run", variant, "--output", out], env=env, check=True,
                        stdout=subprocess.DEVNULL, timeout=600)
@@ -36,10 +46,13 @@ def main():
         print(f"{speed} m/s: {s['outcome']}, residual {residual:.2f} m/s, "
               f"residual energy {float(s['residual_energy_fraction']):.3f}")
 
+    if "--series" not in sys.argv[6:]:
+        print("1 passed, 0 failed")
+        return
     series = os.path.join(work, "series.xml")
     with open(series, "w") as f:
         f.write(text.replace('<Parameter name="Lower Velocity"',
-                             '<Parameter name="Velocities" type="string" value="10 120 m/s"/>\n'
+                             f'<Parameter name="Velocities" type="string" value="{low:g} {high:g} m/s"/>\n'
                              '    <Parameter name="Lower Velocity"'))
     out = os.path.join(work, "v50")
     subprocess.run([exe, "v50", series, "--output", out], env=env, check=True,
@@ -48,7 +61,7 @@ def main():
         shots = list(csv.DictReader(f))
     assert [s["outcome"] for s in shots] == ["rebound", "perforation"], shots
     limit = summary(os.path.join(out, "v50.txt"))
-    assert float(limit["v50_m_s"]) == 65.0 and limit["bracketed"] == "yes", limit
+    assert float(limit["v50_m_s"]) == 0.5 * (low + high) and limit["bracketed"] == "yes", limit
     for png in ("v50_residual.png", "v50_velocity_histories.png", "damage_shot_01.png"):
         assert os.path.getsize(os.path.join(out, png)) > 1000, png
     print("2 passed, 0 failed")
