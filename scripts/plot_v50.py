@@ -72,6 +72,9 @@ def history_plot(directory, shots):
 
 
 def damage_maps(directory, shots):
+    """Top views of the last snapshot: the largest damage through the thickness at each in-plane
+    position; for laminates one panel per family (fibre, matrix, delamination), with the damage
+    extents from the shot's summary in the title."""
     for s in shots:
         shot_dir = os.path.join(directory, s["directory"])
         snaps = sorted(f for f in os.listdir(shot_dir) if f.startswith("snapshot_"))
@@ -82,20 +85,29 @@ def damage_maps(directory, shots):
             if "damage" not in f:
                 continue
             x = m["coordinates"][...]
-            d = f["damage"][...]
-        # Top view: the largest damage through the thickness at each in-plane position.
+            names = [n for n in ("fiber_damage", "matrix_damage", "delamination") if n in f]
+            fields = {n: f[n][...] for n in (names or ["damage"])}
         keys = np.round(x[:, :2], 9)
         unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-        top = np.zeros(len(unique))
-        np.maximum.at(top, inverse.ravel(), d)
-        fig, ax = plt.subplots(figsize=(5, 4.5))
-        sc = ax.scatter(unique[:, 0] / 0.0254, unique[:, 1] / 0.0254, c=top, s=4, cmap="inferno",
-                        vmin=0, vmax=1, marker="s")
-        fig.colorbar(sc, label="damage (broken bond fraction, max through thickness)")
-        ax.set_aspect("equal")
-        ax.set_xlabel("x [in]")
-        ax.set_ylabel("y [in]")
-        ax.set_title(f"{float(s['impact_velocity_ft_s']):.0f} ft/s: {s['outcome']}")
+        fig, axes = plt.subplots(1, len(fields), figsize=(4.6 * len(fields), 4.4), squeeze=False)
+        for ax, (name, d) in zip(axes[0], fields.items()):
+            top = np.zeros(len(unique))
+            np.maximum.at(top, inverse.ravel(), d)
+            sc = ax.scatter(unique[:, 0] / 0.0254, unique[:, 1] / 0.0254, c=top, s=3,
+                            cmap="inferno", vmin=0, vmax=1, marker="s")
+            fig.colorbar(sc, ax=ax, label=f"{name.replace('_', ' ')} (max through thickness)")
+            ax.set_aspect("equal")
+            ax.set_xlabel("x [in]")
+            ax.set_ylabel("y [in]")
+        title = f"{float(s['impact_velocity_ft_s']):.0f} ft/s: {s['outcome']}"
+        summary_path = os.path.join(shot_dir, "summary.txt")
+        if os.path.exists(summary_path):
+            summary = read_key_values(summary_path)
+            if "damage_extent_x_m" in summary:
+                title += (f"; damage extent {float(summary['damage_extent_x_m']) / 0.0254:.1f} x "
+                          f"{float(summary['damage_extent_y_m']) / 0.0254:.1f} in, delaminated "
+                          f"(projected) {float(summary['projected_delaminated_area_m2']) / 0.0254**2:.1f} in²")
+        fig.suptitle(title)
         save(fig, directory, f"damage_{s['directory']}.png")
 
 
