@@ -24,7 +24,9 @@ double along(const std::array<double, 3>& v, const std::array<double, 3>& axis) 
 }
 }  // namespace
 
-ShotTracker::ShotTracker(const RigidImpactor& imp, const VectorField& x, double clearance) {
+ShotTracker::ShotTracker(const RigidImpactor& imp, const VectorField& x, double clearance,
+                         bool rebound_at_reversal)
+    : rebound_at_reversal_(rebound_at_reversal) {
   impact_speed_ = along(imp.velocity, imp.axis);
   const double a0 = imp.axis[0], a1 = imp.axis[1], a2 = imp.axis[2];
   double far = -1e300;
@@ -55,7 +57,7 @@ Outcome ShotTracker::decide(const RigidImpactor& imp, bool final) const {
   if (speed > 0 && along(imp.position, imp.axis) - rear_offset_ > far_face_) {
     return Outcome::Perforation;
   }
-  if (speed < 0 && imp.contact_energy == 0) return Outcome::Rebound;
+  if (speed < 0 && (imp.contact_energy == 0 || rebound_at_reversal_)) return Outcome::Rebound;
   return final ? Outcome::Embedded : Outcome::Undecided;
 }
 

@@ -54,7 +54,14 @@ input::SchemaPtr solver_schema() {
             above_zero_at_most(1.0))
       .boolean("Force Time Step", "Accept a Time Step above the stable limit (unsafe)", false)
       .boolean("Stop When Decided",
-               "With an impactor: end the run once the shot is a perforation or a rebound", true);
+               "With an impactor: end the run once the shot is a perforation or a rebound", true)
+      .boolean("Rebound At Reversal",
+               "With an impactor: call the shot a rebound as soon as the impactor moves "
+               "backwards (it can no longer perforate) instead of when it has left the target; "
+               "the residual velocity is then the backward speed at that moment, below the "
+               "final one. For V50 series on compliant panels, whose spring-back takes "
+               "milliseconds",
+               false);
   return s;
 }
 

@@ -187,7 +187,8 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   apply_constraints(0.0);
   compute_forces();
   if (impactor_) {
-    shot_.emplace(*impactor_, nodes_.x, grid_spacing_);
+    shot_.emplace(*impactor_, nodes_.x, grid_spacing_,
+                  root.sublist("Solver").boolean("Rebound At Reversal"));
     initial_impactor_energy_ = impactor_->kinetic_energy();
   }
 }

@@ -68,7 +68,10 @@
     <Parameter name="Velocities" type="string" value="330 350 370 390 ft/s"/>
   </ParameterList>
   <ParameterList name="Solver">
-    <Parameter name="End Time" type="string" value="4 ms"/>
+    <Parameter name="End Time" type="string" value="3 ms"/>
+    <!-- Near V50 the panel springs back for milliseconds with the projectile on it: a shot is
+         a rebound once the projectile moves backwards. -->
+    <Parameter name="Rebound At Reversal" type="bool" value="true"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Snapshots" type="int" value="20"/>

@@ -44,7 +44,7 @@
     <Parameter name="Contact Stiffness Factor" type="double" value="10"/>
   </ParameterList>
   <ParameterList name="Solver">
-    <Parameter name="End Time" type="string" value="280 us"/>
+    <Parameter name="End Time" type="string" value="210 us"/>
     <Parameter name="Stop When Decided" type="bool" value="false"/>
   </ParameterList>
   <ParameterList name="Output">

@@ -17,8 +17,10 @@ std::string to_string(Outcome o);
 
 class ShotTracker {
  public:
-  /// `x` the reference node positions; `clearance` the margin past the far face [m].
-  ShotTracker(const RigidImpactor& impactor, const VectorField& x, double clearance);
+  /// `x` the reference node positions; `clearance` the margin past the far face [m];
+  /// `rebound_at_reversal`: a rebound as soon as the impactor moves backwards.
+  ShotTracker(const RigidImpactor& impactor, const VectorField& x, double clearance,
+              bool rebound_at_reversal = false);
   /// Records the peak contact force; call after every step.
   void update(const RigidImpactor& impactor);
   /// Perforation or Rebound once reached, else Undecided (or Embedded when `final`).
@@ -36,6 +38,7 @@ class ShotTracker {
   double far_face_ = 0;      // along the axis, plus clearance
   double rear_offset_ = 0;   // from the nose centre back to the impactor's rear
   double peak_force_ = 0;
+  bool rebound_at_reversal_ = false;
 };
 
 }  // namespace pdimpact
