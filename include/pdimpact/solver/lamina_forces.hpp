@@ -1,19 +1,18 @@
 #pragma once
-// The lamina bond model's kernels (model in material/lamina_calibration.hpp):
-//   pass 1, per node: in-layer dilatation theta_i and the layer frame: t_i = F e_x / |F e_x| and
-//           n_i = F e_x x F e_y / |F e_x x F e_y|, F the gradient of the node's intact in-layer
-//           bonds (x-y block of (sum Y (x) xi V)(sum xi (x) xi V)^-1);
-//   pass 2, per node: force density from
-//     in-layer bonds:  [c eps + 2 |xi| (k_i theta_i / m_i + k_j theta_j / m_j)] e V_j, with the
-//                      matrix micromodulus softened to c / (1 + eps / eps_0) in tension;
-//     interply bonds:  c_n eps e V_j  +  R_ij S gamma V_j, gamma the tangential stretch of the bond
-//                      in the pair frame R_ij = [u, n x u, n] from the mean of both nodes' t and n
-//                      (the same at both ends: equal and opposite forces; objective: it turns with
-//                      a rigid rotation), S = (S_i + S_j) / 2 the shear micromoduli along / across
-//                      each node's fibre. To first order gamma is the engineering shear strain
-//                      du_t/dz + du_z/dt, and no transverse shear appears in plate bending. The
-//                      shear force leaves out the frame's own derivative (not a strict gradient).
-// Both passes sum each node's own bonds in list order: thread-count independent.
+// The lamina bond model's kernels (model in material/lamina_calibration.hpp), three passes:
+//   1, per node: in-layer dilatation theta_i and the layer frame record (solver/layer_frame.hpp):
+//      t_i = F e_x / |F e_x| and n_i = F e_x x F e_y / |F e_x x F e_y|, F the gradient of the
+//      node's intact in-layer bonds (x-y block of (sum Y (x) xi V)(sum xi (x) xi V)^-1);
+//   2, per node, interply bonds: c_n eps e V_j  +  R_ij S gamma V_j, gamma the tangential stretch
+//      of the bond in the pair frame R_ij = [u, n x u, n] from the mean of both nodes' t and n
+//      (the same at both ends: equal and opposite forces; objective: it turns with a rigid
+//      rotation), S = (S_i + S_j) / 2 the shear micromoduli along / across each node's fibre;
+//      to first order gamma is the engineering shear strain du_t/dz + du_z/dt, and plate bending
+//      makes none. Also the node's frame stress Q = dE/dF K^-1 of the shear energy;
+//   3, per node, in-layer bonds: [c eps + 2 |xi| (k_i theta_i / m_i + k_j theta_j / m_j)] e V_j,
+//      with the matrix micromodulus softened to c / (1 + eps / eps_0) in tension, plus the frame
+//      forces (Q_i / V_i + Q_j / V_j) xi V_j, so that the force is the exact energy gradient.
+// Every pass sums each node's own bonds in list order: thread-count independent.
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/material/lamina_model.hpp"
 
