@@ -2,7 +2,7 @@
 //
 // 1. The effective stiffness equals the energy of a homogeneous strain summed bond by bond here,
 //    independently of the library's tensor assembly (in-layer bonds, dilatation term, the two
-//    vertical interply bonds with their normal and co-rotated shear responses).
+//    vertical interply bonds with their normal and layer-frame shear responses).
 // 2. At the paper's spacing (0.141 in in plane, 0.0216 in per sublaminate, horizon 2.015 dx) the
 //    calibration reproduces E11, E22, nu12, G12, E33, G13 and G23 of IM7/8552 (Table 1) to
 //    round-off, for 0, 90 and +-45 degree layers, with positive bond micromoduli and a positive
