@@ -3,6 +3,7 @@ add_library(pdimpact_core
   input/schema.cpp
   input/validate.cpp
   input/deck.cpp
+  geometry/hat_profile.cpp
   geometry/region.cpp
   geometry/node_set.cpp
   family/bond_list.cpp

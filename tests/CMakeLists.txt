@@ -16,6 +16,7 @@ add_executable(pdimpact_unit_tests
   unit/test_impactor.cpp
   unit/test_short_range.cpp
   unit/test_lamina_model.cpp
+  unit/test_hat_stringer.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_definitions(pdimpact_unit_tests PRIVATE PDIMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -42,6 +43,10 @@ add_test(NAME cli_impact_outcomes_laminate
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
           ${CMAKE_CURRENT_BINARY_DIR}/impact_check_laminate 30.48 243.84)
+add_test(NAME cli_impact_outcomes_stringer
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/impact_check_stringer 30.48 243.84)
 add_test(NAME cli_threads_1_vs_2_impact
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_impact)

@@ -43,6 +43,10 @@ void print_lamina_calibration(std::ostream& os, const LaminaModel& model) {
         a.G23 / t.G23, a.nu13, a.nu23);
     os << line;
   }
+  if (model.bondline_bonds > 0) {
+    os << "  skin-stringer bondline: " << model.bondline_bonds
+       << " interply bonds (one per flange node of the stringer's innermost layer)\n";
+  }
 }
 
 }  // namespace
@@ -79,7 +83,10 @@ void Simulation::print_check(std::ostream& os) const {
      << horizon_ / grid_spacing_ << " grid spacings\n";
   for (const auto& r : regions_) {
     os << "  region " << r.name << ": ";
-    if (r.rotated()) {
+    if (r.hat()) {
+      os << r.counts[0] << " along x x " << r.profile.size() << " along the hat's profile x "
+         << r.counts[2] << " nodes";
+    } else if (r.rotated()) {
       os << r.nodes_per_layer() << " x " << r.counts[2] << " nodes (lattice turned "
          << r.lattice_angle * 180 / 3.14159265358979323846 << " deg)";
     } else {

@@ -43,10 +43,35 @@ input::SchemaPtr region_schema() {
             "keeps its rectangle, filled with the lattice points inside it (Length and Width then "
             "need not be whole numbers of grid spacings)",
             "0", Range{-90.0, 90.0, true, true});
+  auto hat = std::make_shared<Schema>(
+      "A hat stringer along x: the laminate follows the hat's profile in y-z (flange, web, "
+      "crown, web, flange, rounded corners), node layers offset along the profile normal from "
+      "its inner mould line (the cavity side, on the flanges the underside), sampled every grid "
+      "spacing of arc length. Fibre angles are in the local ply frame: 0 along x, 90 along the "
+      "profile. Layers are listed from the outer surface in; the innermost layer's flange nodes "
+      "bond to the top layer of a laminate region right below them (the skin-stringer "
+      "bondline, with the laminate's G_Ic and G_IIc).");
+  hat->vector("Center", kLength, 3,
+              "x and y of the stringer's centre line, z of its base (the flanges' underside)",
+              "0 0 0 m")
+      .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
+                positive(), true)
+      .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
+      .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1))
+      .quantity("Width", kLength, "Flange tip to flange tip", "5.4 in", positive())
+      .quantity("Height", kLength, "Base to the crown's outer surface", "1.4 in", positive())
+      .quantity("Flange Width", kLength,
+                "Each flange, from its tip to the web's foot (corners taken sharp)", "1.4 in",
+                positive())
+      .quantity("Crown Width", kLength, "Inner mould line of the crown (corners taken sharp)",
+                "1.2 in", positive())
+      .quantity("Corner Radius", kLength, "Inner mould line radius of the four corners", "0.25 in",
+                non_negative());
   auto region = std::make_shared<Schema>("One block of nodes of one material.");
   region->text("Material", "Name of the material (a sublist of Materials); Box and Plate only", "")
       .variant("Shape", "Lattice generator",
-               {{"Box", box}, {"Plate", plate}, {"Laminate", laminate}}, "Box");
+               {{"Box", box}, {"Plate", plate}, {"Laminate", laminate}, {"Hat Stringer", hat}},
+               "Box");
   return region;
 }
 
@@ -88,6 +113,40 @@ std::vector<std::array<double, 2>> rotated_lattice(const std::array<double, 3>& 
   return points;
 }
 
+/// The Hat Stringer part of read_region: r holds the laminate's layers.
+Region read_hat(const input::Section& s, Region& r, double thickness, double thinnest,
+                double grid_spacing) {
+  HatDimensions hat;
+  hat.width = s.quantity("Width", units::kLength);
+  hat.height = s.quantity("Height", units::kLength);
+  hat.flange_width = s.quantity("Flange Width", units::kLength);
+  hat.crown_width = s.quantity("Crown Width", units::kLength);
+  hat.corner_radius = s.quantity("Corner Radius", units::kLength);
+  hat.thickness = thickness;
+  try {
+    r.profile = sample_hat_profile(hat, grid_spacing);
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    const auto colon = message.find(':');
+    s.fail(message.substr(0, colon), message.substr(colon + 2));
+  }
+  // The innermost layer must not fold onto itself at the crown's corners (which turn the
+  // other way): its offset must stay inside the corners' radius.
+  if (hat.corner_radius > 0 && !(thickness < hat.corner_radius)) {
+    s.fail("Corner Radius",
+           "must exceed the laminate's thickness " + units::format(thickness, units::kLength));
+  }
+  const auto center = s.vector3("Center", units::kLength);
+  const double length = s.quantity("Length", units::kLength);
+  r.counts = {whole_count(s, "Length", length, grid_spacing), 0,
+              static_cast<int>(r.layer_thickness.size())};
+  r.spacing = {length / r.counts[0], grid_spacing, thinnest};
+  r.lower = {center[0] - 0.5 * length, center[1] - 0.5 * hat.width, center[2]};
+  r.plate_size = {length, hat.width};
+  r.hat_height = hat.height;
+  return r;
+}
+
 }  // namespace
 
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
@@ -95,7 +154,7 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
   Region r;
   r.name = s.name();
   const std::string shape = s.text("Shape");
-  if (shape == "Laminate") {
+  if (shape == "Laminate" || shape == "Hat Stringer") {
     if (!s.text("Material").empty())
       s.fail("Material", "a Laminate region takes its laminate's material");
     std::vector<std::string> names;
@@ -112,11 +171,12 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
       }
       thickness += sub.thickness;
     }
+    const double thinnest = *std::min_element(r.layer_thickness.begin(), r.layer_thickness.end());
+    if (shape == "Hat Stringer") return read_hat(s, r, thickness, thinnest, grid_spacing);
     const auto center = s.vector3("Center", units::kLength);
     const double length = s.quantity("Length", units::kLength),
                  width = s.quantity("Width", units::kLength);
     r.lower = {center[0] - 0.5 * length, center[1] - 0.5 * width, center[2] - 0.5 * thickness};
-    const double thinnest = *std::min_element(r.layer_thickness.begin(), r.layer_thickness.end());
     r.lattice_angle = s.real("Lattice Angle") * kPi / 180;
     if (r.lattice_angle != 0) {
       r.rotated_points = rotated_lattice(center, length, width, r.lattice_angle, grid_spacing);
@@ -190,35 +250,56 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   nodes.region = IndexField("pdimpact::region", nodes.count);
   nodes.layer = IndexField("pdimpact::layer", nodes.count);
   nodes.fiber_angle = ScalarField("pdimpact::fiber_angle", nodes.count);
+  nodes.ply = PlaneField("pdimpact::ply", nodes.count);
   auto x = Kokkos::create_mirror_view(nodes.x);
   auto volume = Kokkos::create_mirror_view(nodes.volume);
   auto material = Kokkos::create_mirror_view(nodes.material);
   auto region = Kokkos::create_mirror_view(nodes.region);
   auto layer = Kokkos::create_mirror_view(nodes.layer);
   auto angle = Kokkos::create_mirror_view(nodes.fiber_angle);
+  auto ply = Kokkos::create_mirror_view(nodes.ply);
   int n = 0;
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const Region& g = regions[r];
     const bool laminate = g.laminate >= 0;
     // Node layers: uniform for Box and Plate; a laminate's layers from the top (largest z) down.
-    double z_above = g.lower[2] + g.extent(2);
+    // (A hat's layers stack from its base; its extent is the hat's height.)
+    double z_above = g.lower[2];
+    for (int k = 0; k < g.counts[2]; ++k) z_above += laminate ? g.layer_thickness[k] : g.spacing[2];
     // x fastest, z slowest: neighbours in memory are neighbours in space.
     for (int k = 0; k < g.counts[2]; ++k) {
       const double thickness = laminate ? g.layer_thickness[k] : g.spacing[2];
       const double z = laminate ? z_above - 0.5 * thickness : g.lower[2] + (k + 0.5) * g.spacing[2];
       z_above -= thickness;
       const double cell_volume = g.spacing[0] * g.spacing[1] * thickness;
-      auto place = [&](double px, double py) {
+      auto place_at = [&](double px, double py, double pz, double v, double p0, double p1) {
         x(n, 0) = px;
         x(n, 1) = py;
-        x(n, 2) = z;
-        volume(n) = cell_volume;
+        x(n, 2) = pz;
+        volume(n) = v;
         material(n) = g.material;
         region(n) = static_cast<int>(r);
         layer(n) = laminate ? k : -1;
         angle(n) = laminate ? g.layer_angle[k] : 0.0;
+        ply(n, 0) = p0;
+        ply(n, 1) = p1;
         ++n;
       };
+      auto place = [&](double px, double py) { place_at(px, py, z, cell_volume, px, py); };
+      if (g.hat()) {
+        // Layer k's offset from the inner mould line along the normal n = x cross t; a cell's
+        // width along the profile scales by 1 - curvature x offset.
+        const double offset = z_above - g.lower[2] + 0.5 * thickness;
+        const double centre = g.lower[1] + 0.5 * g.plate_size[1];
+        for (const auto& p : g.profile) {
+          for (int i = 0; i < g.counts[0]; ++i) {
+            const double px = g.lower[0] + (i + 0.5) * g.spacing[0];
+            place_at(px, centre + p.y - offset * p.tz, g.lower[2] + p.z + offset * p.ty,
+                     cell_volume * (1 - p.curvature * offset), px, p.s);
+          }
+        }
+        continue;
+      }
       if (g.rotated()) {
         for (const auto& p : g.rotated_points) place(p[0], p[1]);
         continue;
@@ -236,6 +317,7 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   Kokkos::deep_copy(nodes.region, region);
   Kokkos::deep_copy(nodes.layer, layer);
   Kokkos::deep_copy(nodes.fiber_angle, angle);
+  Kokkos::deep_copy(nodes.ply, ply);
   return nodes;
 }
 

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/solver/lamina_forces.hpp"
 
 namespace pdimpact {
 
@@ -18,6 +20,41 @@ Kokkos::View<T*, MemSpace> device(const std::vector<T>& v, const std::string& la
   Kokkos::deep_copy(d, h);
   return d;
 }
+/// The skin-stringer bondlines: each flange node of a hat's innermost layer paired with the
+/// nearest node (in x-y) of a laminate plate's top layer right below it, one pair per flange
+/// node, so one interply bond per dx^2 of bonded area. Returned as (min, max) node pairs.
+template <class X, class Offsets, class Neighbors, class Ints>
+std::set<std::pair<int, int>> bondline_pairs(const X& x, const Offsets& offsets,
+                                             const Neighbors& neighbors, const Ints& region,
+                                             const Ints& layer, const std::vector<Region>& regions,
+                                             int n) {
+  std::set<std::pair<int, int>> pairs;
+  for (int j = 0; j < n; ++j) {
+    const Region& g = regions[region(j)];
+    if (!g.hat() || layer(j) != g.counts[2] - 1) continue;
+    const double tj = g.layer_thickness[layer(j)];
+    int best = -1;
+    double best_d2 = 0;
+    for (auto b = offsets(j); b < offsets(j + 1); ++b) {
+      const int i = neighbors(b);
+      const Region& h = regions[region(i)];
+      if (h.laminate < 0 || h.hat() || layer(i) != 0) continue;
+      const double gap = 0.5 * (tj + h.layer_thickness[0]);
+      const double dz = x(j, 2) - x(i, 2);
+      if (std::fabs(dz - gap) > 0.01 * gap) continue;  // only the flat flange rests on the skin
+      const double d2 =
+          (x(j, 0) - x(i, 0)) * (x(j, 0) - x(i, 0)) + (x(j, 1) - x(i, 1)) * (x(j, 1) - x(i, 1));
+      if (d2 > 0.25 * g.spacing[0] * g.spacing[0] * (1 + 1e-9)) continue;
+      if (best < 0 || d2 < best_d2 || (d2 == best_d2 && i < best)) {
+        best = i;
+        best_d2 = d2;
+      }
+    }
+    if (best >= 0) pairs.insert({std::min(best, j), std::max(best, j)});
+  }
+  return pairs;
+}
+
 }  // namespace
 
 NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
@@ -74,6 +111,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.region);
   auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.layer);
   auto angle = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.fiber_angle);
+  auto ply = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.ply);
   auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), full.offsets);
   auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), full.neighbors);
   auto inv_length = Kokkos::create_mirror_view_and_copy(HostSpace(), full.inv_length);
@@ -122,6 +160,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     eps0[i] = laminae[regions[region(i)].material].softening_strain;
     tau[i] = laminae[regions[region(i)].material].rate_time;
   }
+  const auto bondline = bondline_pairs(x, offsets, neighbors, region, layer, regions, n);
   // Keep the model's families; classify and give each bond its micromodulus.
   std::vector<std::int64_t> new_offsets(n + 1, 0);
   std::vector<int> new_neighbors;
@@ -140,14 +179,17 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
       if (pass == 1) interply_begin[i] = static_cast<std::int64_t>(new_neighbors.size());
       for (auto b = offsets(i); b < offsets(i + 1); ++b) {
         const int j = neighbors(b);
-        if (region(j) != region(i) || layer(j) < 0) continue;
-        if ((layer(j) != layer(i)) != (pass == 1)) continue;
-        const double d[3] = {x(j, 0) - x(i, 0), x(j, 1) - x(i, 1), x(j, 2) - x(i, 2)};
+        const bool bonded_across = bondline.count({std::min(i, j), std::max(i, j)}) > 0;
+        if ((region(j) != region(i) && !bonded_across) || layer(j) < 0) continue;
+        const bool same_layer = region(j) == region(i) && layer(j) == layer(i);
+        if (same_layer == (pass == 1)) continue;
+        // In the layers' own plane coordinates: a curved layer is classified as if flat.
+        const double d[2] = {ply(j, 0) - ply(i, 0), ply(j, 1) - ply(i, 1)};
         const double r = 1.0 / inv_length(b);
         std::uint8_t f = 0;
         double c = 0;
-        if (layer(j) == layer(i)) {
-          const double along = (d[0] * fc[i] + d[1] * fs[i]) / r;  // cos(phi)
+        if (same_layer) {
+          const double along = (d[0] * fc[i] + d[1] * fs[i]) / std::hypot(d[0], d[1]);  // cos(phi)
           if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
             f = kFiberBond;
             c = ci.fiber;
@@ -161,11 +203,13 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
             limit_c.push_back(across ? mat.matrix_compression : -0.5 * mat.matrix_shear);
           }
           m_node[i] += r * r * volume(j);
-        } else if (std::abs(layer(j) - layer(i)) == 1 && std::fabs(d[0]) < 1e-6 * dx &&
-                   std::fabs(d[1]) < 1e-6 * dx) {
+        } else if (bonded_across || (std::abs(layer(j) - layer(i)) == 1 &&
+                                     std::fabs(d[0]) < 1e-6 * dx && std::fabs(d[1]) < 1e-6 * dx)) {
           f = kInterplyBond;
           const auto& cj = by_layer.at({region(j), layer(j)}).constants;
-          c = 0.5 * (ci.normal + cj.normal);
+          // c_n = E33 / (dx^2 t^2) per layer; between layers of thicknesses t_i, t_j the gap's
+          // stiffness E33 / gap per area needs E33 / (dx^2 t_i t_j): the geometric mean.
+          c = std::sqrt(ci.normal * cj.normal);
           // Energy equivalence: one vertical bond per dx^2 of interface; a pair at failure
           // stores c eps^2 |xi| V_i V_j / 2 in opening and gamma . S gamma |xi| V_i V_j / 2 in
           // sliding (linear responses), which must equal G dx^2. Mode I keeps the strain eps_Ic,
@@ -228,6 +272,8 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.shear23 = device(s23, "pdimpact::lamina_shear23");
   model.fiber_cos = device(fc, "pdimpact::fiber_cos");
   model.fiber_sin = device(fs, "pdimpact::fiber_sin");
+  model.ply = nodes.ply;
+  model.bondline_bonds = static_cast<std::int64_t>(bondline.size());
   model.softening = device(eps0, "pdimpact::lamina_softening");
   model.rate_time = device(tau, "pdimpact::lamina_rate_time");
   model.theta = ScalarField("pdimpact::lamina_theta", n);
@@ -238,6 +284,11 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.layer = Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
+  std::vector<std::int64_t> slot(n + 1, 0);
+  for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
+  model.interply_slot = device(slot, "pdimpact::lamina_interply_slot");
+  model.interply_reference = PlaneField("pdimpact::lamina_interply_reference", slot[n]);
+  set_interply_reference(model, nodes.x, nodes.volume, n);
   return model;
 }
 

@@ -23,11 +23,13 @@ struct LaminaView {
   /// Pass 1 for node i: theta_i, the dilatation's force scale 2 k_i (theta_i + tau_i
   /// theta-dot_i) / m_i (the rate term acts on the dilatation too, so that the viscous stress
   /// is tau C eps-dot with the full elastic C), and where the node has interply bonds its layer
-  /// frame from the in-layer gradient F = (sum Y (x) xi V)(sum xi (x) xi V)^-1 (x-y block).
+  /// frame from the in-layer gradient F = (sum Y (x) p V)(sum p (x) p V)^-1, p the bond in the
+  /// layer's plane coordinates.
   template <bool with_rate>
   KOKKOS_INLINE_FUNCTION void kinematics(int i) const {
     const double* __restrict xp = x.data();
     const double* __restrict yp = y.data();
+    const double* __restrict pp = m.ply.data();
     const double* __restrict vol = volume.data();
     const double* __restrict inv_length = m.bonds.inv_length.data();
     const int* __restrict neighbors = m.bonds.neighbors.data();
@@ -35,6 +37,7 @@ struct LaminaView {
     const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i),
                        end = m.bonds.offsets(i + 1);
     const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1], xi2 = xp[3 * i + 2];
+    const double pi0 = pp[2 * i], pi1 = pp[2 * i + 1];
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
     double dil = 0, dil_rate = 0, kxx = 0, kxy = 0, kyy = 0;
     double nx0 = 0, nx1 = 0, nx2 = 0, ny0 = 0, ny1 = 0, ny2 = 0;
@@ -52,15 +55,16 @@ struct LaminaView {
             inv_length[b] / r;
         dil_rate += (a0 * a0 + a1 * a1 + a2 * a2) * rate * w;
       }
-      kxx += a0 * a0 * w;
-      kxy += a0 * a1 * w;
-      kyy += a1 * a1 * w;
-      nx0 += e0 * a0 * w;
-      nx1 += e1 * a0 * w;
-      nx2 += e2 * a0 * w;
-      ny0 += e0 * a1 * w;
-      ny1 += e1 * a1 * w;
-      ny2 += e2 * a1 * w;
+      const double p0 = pp[2 * j] - pi0, p1 = pp[2 * j + 1] - pi1;
+      kxx += p0 * p0 * w;
+      kxy += p0 * p1 * w;
+      kyy += p1 * p1 * w;
+      nx0 += e0 * p0 * w;
+      nx1 += e1 * p0 * w;
+      nx2 += e2 * p0 * w;
+      ny0 += e0 * p1 * w;
+      ny1 += e1 * p1 * w;
+      ny2 += e2 * p1 * w;
     }
     const double mi = m.weighted_volume(i);
     const double theta = mi > 0 ? 2.0 * dil / mi : 0.0;
@@ -96,19 +100,20 @@ struct LaminaView {
     return layer_frame::pair_frame(ti, ni, tj, nj);
   }
 
-  /// Interply shear of bond i -> j in the pair frame R = [u, w, n]: the tangential stretch
-  /// gamma = P (R^T Y - xi) / |xi| (P removes the component along xi) and tau = S gamma, S the
-  /// mean of both nodes' shear micromoduli (x-y block; tau has no normal component).
-  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, const layer_frame::PairFrame& p,
+  /// Interply shear of bond b = i -> j in the pair frame R = [u, w, n]: the tangential stretch
+  /// gamma, the u and w components of (R^T Y - R0^T xi) / |xi| (R0 the reference pair frame;
+  /// the n component is the normal response's), and tau = S gamma, S the mean of both nodes'
+  /// shear micromoduli (in-plane block). Where layers curve, R0^T xi is not quite along n: the
+  /// energy depends on R^T Y through its u and w components only, which keeps the frame
+  /// adjoints' dE/dn = 0.
+  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, std::int64_t b,
+                                                  const layer_frame::PairFrame& p,
                                                   const double yy[3], double il, double gamma[3],
                                                   double tau[3]) const {
-    const double local[3] = {layer_frame::dot3(p.u, yy), layer_frame::dot3(p.w, yy),
-                             layer_frame::dot3(p.n, yy)};  // R^T Y
-    double xi[3];
-    for (int d = 0; d < 3; ++d) xi[d] = x(j, d) - x(i, d);
-    double g[3] = {local[0] - xi[0], local[1] - xi[1], local[2] - xi[2]};
-    const double along = layer_frame::dot3(g, xi) * il * il;
-    for (int d = 0; d < 3; ++d) gamma[d] = (g[d] - along * xi[d]) * il;
+    const std::int64_t slot = m.interply_slot(i) + (b - m.interply_begin(i));
+    gamma[0] = (layer_frame::dot3(p.u, yy) - m.interply_reference(slot, 0)) * il;
+    gamma[1] = (layer_frame::dot3(p.w, yy) - m.interply_reference(slot, 1)) * il;
+    gamma[2] = 0;
     double si[4], sj[4];
     shear_tensor(i, si);
     shear_tensor(j, sj);
@@ -173,7 +178,7 @@ struct LaminaView {
       }
       const layer_frame::PairFrame p = pair_frame(i, j);
       double gamma[3], tau[3];
-      interply_shear(i, j, p, yy, il, gamma, tau);
+      interply_shear(i, j, b, p, yy, il, gamma, tau);
       // Limits are infinite where failure is off (No Failure): the ratios are then 0.
       const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
       const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
@@ -208,7 +213,7 @@ struct LaminaView {
   /// (Q_i / V_i + Q_j / V_j) xi V_j of the interply shear energy's dependence on F.
   template <bool with_rate, bool with_frames>
   KOKKOS_INLINE_FUNCTION void in_layer_forces(int i, const VectorField& force) const {
-    const double* __restrict xp = x.data();
+    const double* __restrict pp = m.ply.data();
     const double* __restrict yp = y.data();
     const double* __restrict vol = volume.data();
     const double* __restrict inv_length = m.bonds.inv_length.data();
@@ -222,7 +227,7 @@ struct LaminaView {
     std::uint8_t* __restrict broken = m.bonds.broken.data();
     const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i);
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
-    const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1];
+    const double pi0 = pp[2 * i], pi1 = pp[2 * i + 1];
     const double ai = dterm[i], inv_e0 = 1.0 / m.softening(i);
     double qi[6];
     for (int k = 0; k < 6; ++k) qi[k] = with_frames ? qp[6 * i + k] : 0.0;
@@ -251,7 +256,7 @@ struct LaminaView {
       f1 += scale * e1;
       f2 += scale * e2;
       if (with_frames) {
-        const double a0 = xp[3 * j] - xi0, a1 = xp[3 * j + 1] - xi1;
+        const double a0 = pp[2 * j] - pi0, a1 = pp[2 * j + 1] - pi1;
         const double w = alive ? vol[j] : 0.0;
         f0 += w * ((qi[0] + qp[6 * j]) * a0 + (qi[1] + qp[6 * j + 1]) * a1);
         f1 += w * ((qi[2] + qp[6 * j + 2]) * a0 + (qi[3] + qp[6 * j + 3]) * a1);
@@ -275,7 +280,7 @@ struct LaminaView {
         wb = in_layer_potential(b, i, eps);
       } else {
         double gamma[3], tau[3];
-        interply_shear(i, j, pair_frame(i, j), s.yy, m.bonds.inv_length(b), gamma, tau);
+        interply_shear(i, j, b, pair_frame(i, j), s.yy, m.bonds.inv_length(b), gamma, tau);
         wb = 0.5 * m.micromodulus(b) * eps * eps + 0.5 * (gamma[0] * tau[0] + gamma[1] * tau[1]);
       }
       w += 0.5 * wb * length * volume(j);
@@ -322,6 +327,29 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
   } else {
     frames ? in_layer(No{}, Yes{}) : in_layer(No{}, No{});
   }
+}
+
+void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
+                            int count) {
+  // The kinematics on the reference configuration give the reference layer frames.
+  const LaminaView v{model, x, x, volume, VectorField()};
+  Kokkos::parallel_for(
+      "pdimpact::lamina_kinematics", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { v.kinematics<false>(i); });
+  const auto reference = model.interply_reference;
+  Kokkos::parallel_for(
+      "pdimpact::lamina_interply_reference", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        const LaminaModel& m = v.m;
+        for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
+          const int j = m.bonds.neighbors(b);
+          const layer_frame::PairFrame p = v.pair_frame(i, j);
+          double xi[3];
+          for (int d = 0; d < 3; ++d) xi[d] = x(j, d) - x(i, d);
+          const std::int64_t slot = m.interply_slot(i) + (b - m.interply_begin(i));
+          reference(slot, 0) = layer_frame::dot3(p.u, xi);
+          reference(slot, 1) = layer_frame::dot3(p.w, xi);
+        }
+      });
 }
 
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,

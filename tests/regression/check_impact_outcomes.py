@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Issue 4 tests on a quick impact deck (xml/impact/pmb_plate_quick.xml,
-xml/impact/flat_panel_quick.xml):
+xml/impact/flat_panel_quick.xml, xml/impact/stringer_panel_quick.xml):
 - the impactor rebounds at a low speed and perforates at a high one (pdimpact run, summary.txt);
 - with --series, `pdimpact v50` on those two speeds writes its table, V50 bracket (their middle),
   fit and plots.

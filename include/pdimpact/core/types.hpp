@@ -14,6 +14,8 @@ using NodeRange = Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<int>>;
 /// Per-node 3-vectors (reference position, displacement, velocity, force), node-major.
 using VectorField = Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace>;
 using ScalarField = Kokkos::View<double*, MemSpace>;
+/// Per-node 2-vectors: coordinates in a laminate layer's own plane.
+using PlaneField = Kokkos::View<double* [2], Kokkos::LayoutRight, MemSpace>;
 using IndexField = Kokkos::View<int*, MemSpace>;
 /// CSR row offsets; 64-bit so that bond counts above 2^31 work.
 using OffsetField = Kokkos::View<std::int64_t*, MemSpace>;

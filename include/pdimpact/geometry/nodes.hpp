@@ -15,7 +15,10 @@ struct Nodes {
   IndexField material;      // index into the material table (PMB or lamina, by the region's kind)
   IndexField region;        // index into the region table
   IndexField layer;         // node layer of a laminate region, counted from its top; -1 elsewhere
-  ScalarField fiber_angle;  // laminate nodes: the fibre direction in the x-y plane [rad]
+  ScalarField fiber_angle;  // laminate nodes: the fibre direction in the layer's plane [rad]
+  // Laminate nodes: coordinates in the layer's own plane, the lamina model's reference axes
+  // (x, y for plates; x and the arc length along the profile for hat stringers) [m].
+  PlaneField ply;
 };
 
 }  // namespace pdimpact

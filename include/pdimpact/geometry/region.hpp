@@ -1,11 +1,13 @@
 #pragma once
 // Regions: lattice blocks of nodes, each of one material. A Box is filled with the grid spacing in
 // every direction; a Plate uses the grid spacing in plane and a number of node layers through its
-// thickness.
+// thickness; a Laminate is a plate of laminate layers; a Hat Stringer is a laminate that follows
+// a hat profile in y-z, extruded along x.
 #include <array>
 #include <string>
 #include <vector>
 
+#include "pdimpact/geometry/hat_profile.hpp"
 #include "pdimpact/geometry/nodes.hpp"
 #include "pdimpact/input/deck.hpp"
 #include "pdimpact/input/schema.hpp"
@@ -29,15 +31,22 @@ struct Region {
   // counts[0] x counts[1] x counts[2].
   double lattice_angle = 0;
   std::vector<std::array<double, 2>> rotated_points;
-  std::array<double, 2> plate_size{};  // x, y extents of a rotated-lattice plate [m]
+  std::array<double, 2> plate_size{};  // x, y extents of a rotated-lattice plate or a hat [m]
+  // Hat Stringer regions: the inner mould line's samples (y from the region's centre line, z
+  // from its base `lower[2]`), counts[0] nodes along x on each, and the hat's height.
+  std::vector<ProfilePoint> profile;
+  double hat_height = 0;
 
   bool rotated() const { return !rotated_points.empty(); }
+  bool hat() const { return !profile.empty(); }
   long long nodes_per_layer() const {
+    if (hat()) return 1LL * counts[0] * static_cast<long long>(profile.size());
     return rotated() ? static_cast<long long>(rotated_points.size()) : 1LL * counts[0] * counts[1];
   }
   long long node_count() const { return nodes_per_layer() * counts[2]; }
   /// Size along axis d [m].
   double extent(int d) const {
+    if (hat()) return d == 2 ? hat_height : plate_size[d];
     if (d == 2 && laminate >= 0) {
       double t = 0;
       for (double layer : layer_thickness) t += layer;

@@ -1,8 +1,10 @@
 #pragma once
 // The lamina bond model's data, set up from laminate regions: the bond list restricted to the
-// model's families (in-layer bonds, and interply bonds between vertically aligned nodes of
-// adjacent layers), each bond's family and micromodulus, and the per-node constants from the
-// calibration of the node's layer (see lamina_calibration.hpp for the model).
+// model's families (in-layer bonds; interply bonds between nodes of adjacent layers at the same
+// place in the layers' planes, and across a skin-stringer bondline), each bond's family and
+// micromodulus, and the per-node constants from the calibration of the node's layer (see
+// lamina_calibration.hpp for the model). Layers are described in their own plane coordinates
+// (Nodes::ply), so curved layers (hat stringers) use the flat model locally.
 #include <string>
 #include <vector>
 
@@ -31,12 +33,19 @@ struct LaminaModel {
   ScalarField weighted_volume;   // per node: m = sum over in-layer bonds of |xi|^2 V [m^5]
   ScalarField shear13, shear23;  // per node: interply shear micromoduli along / across the fibre
   ScalarField fiber_cos, fiber_sin;  // per node: fibre direction in the x-y plane
+  PlaneField ply;                    // per node: coordinates in the layer's plane (Nodes::ply)
   ScalarField softening;             // per node: eps_0 of the matrix softening
   ScalarField rate_time;             // per node: tau of the rate term D eps-dot = tau c eps-dot
   bool has_rate = false;             // some node has tau > 0
   bool has_interply = false;         // some layers are bonded (frames and frame forces)
-  ScalarField theta;                 // scratch: in-layer dilatation
-  ScalarField dilatation_term;       // scratch: 2 k theta / m, the dilatation's bond force scale
+  std::int64_t bondline_bonds = 0;   // interply bonds across skin-stringer bondlines
+  // Per interply bond, from interply_slot(i) + (b - interply_begin(i)): the reference bond
+  // vector's tangential (u, w) components in its pair frame (layer_frame.hpp), so that the
+  // reference state has no shear however the layers are curved.
+  OffsetField interply_slot;
+  PlaneField interply_reference;
+  ScalarField theta;            // scratch: in-layer dilatation
+  ScalarField dilatation_term;  // scratch: 2 k theta / m, the dilatation's bond force scale
   // Scratch: each node's layer frame record (solver/layer_frame.hpp) and frame stress
   // Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
   Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace> layer;
@@ -59,8 +68,9 @@ NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
 /// Bonds with an end among `nodes` never break (their failure limits become infinite).
 void disable_failure(LaminaModel& model, const IndexField& nodes, int count);
 
-/// Builds the model for the laminate regions. Throws InputError (naming the region) when a
-/// layer cannot be calibrated.
+/// Builds the model for the laminate regions (and the bondlines between a hat stringer's
+/// innermost layer and the top layer of a laminate plate right under its flanges). Throws
+/// InputError (naming the region) when a layer cannot be calibrated.
 LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
                                const std::vector<Region>& regions,
                                const std::vector<LaminaMaterial>& laminae, double horizon,

@@ -2,7 +2,8 @@
 // The lamina bond model's kernels (model in material/lamina_calibration.hpp), three passes:
 //   1, per node: in-layer dilatation theta_i and the layer frame record (solver/layer_frame.hpp):
 //      t_i = F e_x / |F e_x| and n_i = F e_x x F e_y / |F e_x x F e_y|, F the gradient of the
-//      node's intact in-layer bonds (x-y block of (sum Y (x) xi V)(sum xi (x) xi V)^-1);
+//      node's intact in-layer bonds ((sum Y (x) p V)(sum p (x) p V)^-1, p = the bond in the
+//      layer's plane coordinates: x-y for plates, x and arc length for hat stringers);
 //   2, per node, interply bonds: c_n eps e V_j  +  R_ij S gamma V_j, gamma the tangential stretch
 //      of the bond in the pair frame R_ij = [u, n x u, n] from the mean of both nodes' t and n
 //      (the same at both ends: equal and opposite forces; objective: it turns with a rigid
@@ -11,7 +12,7 @@
 //      makes none. Also the node's frame stress Q = dE/dF K^-1 of the shear energy;
 //   3, per node, in-layer bonds: [c eps + 2 |xi| (k_i theta_i / m_i + k_j theta_j / m_j)] e V_j,
 //      with the matrix micromodulus softened to c / (1 + eps / eps_0) in tension, plus the frame
-//      forces (Q_i / V_i + Q_j / V_j) xi V_j, so that the force is the exact energy gradient.
+//      forces (Q_i / V_i + Q_j / V_j) p V_j, so that the force is the exact energy gradient.
 // Every pass sums each node's own bonds in list order: thread-count independent.
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/material/lamina_model.hpp"
@@ -25,6 +26,11 @@ namespace pdimpact {
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const VectorField& velocity, const ScalarField& volume,
                            const VectorField& force, int count);
+/// Fills model.interply_reference: each interply bond's reference vector in its reference pair
+/// frame, u and w components (called once by build_lamina_model).
+void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
+                            int count);
+
 /// Strain energy density of each node [J/m^3] (pass 1 must be current: call after forces).
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
                                    const VectorField& y, const ScalarField& volume,

@@ -1,0 +1,223 @@
+// The hat stringer: its profile against closed-form lengths, and the lamina model on a skin
+// with a co-cured hat (curved layers described in their own plane coordinates, the
+// skin-stringer bondline):
+// 1. The sampled profile: arc length = the sharp-cornered polyline's length less 2 R tan(a/2)
+//    plus R a per corner (a the corner's turn); flanges at the base, crown at Height - T,
+//    symmetric about the centre line.
+// 2. The bondline holds one interply bond per flange node of the innermost layer (flange nodes
+//    counted from the profile samples at z = 0).
+// 3. The reference state is free of force (relative 1e-9 of a 1e-3 stretch's forces): curved
+//    layers' interply bonds are measured from their reference pair frames.
+// 4. Objectivity: a rigid rotation plus translation gives forces below 1e-8 of those of the
+//    stretch.
+// 5. Forces are the exact energy gradient (central differences, 1e-6 of the node's largest
+//    force) at a node on a corner, on a web and on the bondline, under a 3-D deformation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "deck_text.hpp"
+#include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/geometry/hat_profile.hpp"
+#include "pdimpact/solver/lamina_forces.hpp"
+
+namespace pdimpact {
+namespace {
+
+using test::list;
+using test::param;
+
+constexpr double kInch = 0.0254;
+
+std::string skin_stringer_deck() {
+  return list(
+      "pdimpact",
+      list("Discretization", param("Grid Spacing", "0.141 in") + param("Horizon", "2.015 dx")) +
+          list("Materials", list("IM7", param("File", std::string(PDIMPACT_SOURCE_DIR) +
+                                                          "/xml/materials/IM7_8552.xml"))) +
+          list("Laminates",
+               list("skin", param("Material", "IM7") + param("Layup", "[45/0/-45/90]s") +
+                                param("Ply Thickness", "0.0216 in") +
+                                param("Sublaminates", "8", "int")) +
+                   list("hat", param("Material", "IM7") + param("Layup", "[45/0/-45/90]") +
+                                   param("Ply Thickness", "0.0216 in") +
+                                   param("Sublaminates", "4", "int"))) +
+          list("Regions",
+               list("skin", param("Shape", "Laminate") + param("Laminate", "skin") +
+                                param("Length", "1.41 in") + param("Width", "3.102 in")) +
+                   list("stringer",
+                        param("Shape", "Hat Stringer") + param("Laminate", "hat") +
+                            param("Center", "0 0 0.0864 in") + param("Length", "1.41 in") +
+                            param("Width", "2.8 in") + param("Height", "0.7 in") +
+                            param("Flange Width", "0.7 in") + param("Crown Width", "0.6 in") +
+                            param("Corner Radius", "0.15 in"))) +
+          list("Solver", param("Number of Steps", "1", "int")) +
+          list("Output", param("Snapshots", "0", "int")));
+}
+
+HatDimensions test_hat() {
+  HatDimensions h;
+  h.width = 2.8 * kInch;
+  h.height = 0.7 * kInch;
+  h.flange_width = 0.7 * kInch;
+  h.crown_width = 0.6 * kInch;
+  h.corner_radius = 0.15 * kInch;
+  h.thickness = 0.0864 * kInch;
+  return h;
+}
+
+TEST(HatStringer, ProfileLengthAndShape) {
+  const HatDimensions h = test_hat();
+  const double dx = 0.01 * kInch;  // fine sampling: the arc length to within dx
+  const auto samples = sample_hat_profile(h, dx);
+  const double run = 0.5 * h.width - h.flange_width - 0.5 * h.crown_width;
+  const double rise = h.height - h.thickness;
+  const double web = std::hypot(run, rise), web_angle = std::atan2(rise, run);
+  // Foot and crown corners both turn by the web angle.
+  const double per_corner = h.corner_radius * (web_angle - 2 * std::tan(0.5 * web_angle));
+  const double expected = 2 * h.flange_width + h.crown_width + 2 * web + 4 * per_corner;
+  const double sampled = samples.size() * dx;
+  EXPECT_NEAR(sampled, expected, dx);
+  EXPECT_NEAR(samples.front().z, 0, 1e-12);
+  EXPECT_NEAR(samples.front().y, -samples.back().y, 1e-12);
+  double top = 0;
+  for (const auto& p : samples) top = std::max(top, p.z);
+  EXPECT_NEAR(top, rise, 1e-12);
+  std::printf("profile: %zu samples, arc length %.6f in (closed form %.6f in)\n", samples.size(),
+              sampled / kInch, expected / kInch);
+  HatDimensions tight = h;
+  tight.corner_radius = 2 * kInch;
+  EXPECT_THROW(sample_hat_profile(tight, dx), std::invalid_argument);
+}
+
+struct Model {
+  Simulation sim;
+  Model() : sim(input::Deck::parse(skin_stringer_deck(), "hat.xml", *deck_schema())) {}
+  template <class Map>
+  void deform(Map map) {
+    auto y = Kokkos::create_mirror_view(sim.bond_data().y);
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
+    for (int i = 0; i < sim.nodes().count; ++i) {
+      const auto p = map(std::array<double, 3>{x(i, 0), x(i, 1), x(i, 2)});
+      for (int d = 0; d < 3; ++d) y(i, d) = p[d];
+    }
+    Kokkos::deep_copy(sim.bond_data().y, y);
+  }
+  double max_force() const {
+    VectorField f("f", sim.nodes().count);
+    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, VectorField(),
+                          sim.nodes().volume, f, sim.nodes().count);
+    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+    double m = 0;
+    for (int i = 0; i < sim.nodes().count; ++i)
+      m = std::max(m, std::sqrt(h(i, 0) * h(i, 0) + h(i, 1) * h(i, 1) + h(i, 2) * h(i, 2)));
+    return m;
+  }
+};
+
+TEST(HatStringer, BondlineHasOneBondPerFlangeNode) {
+  Model m;
+  const auto samples = sample_hat_profile(test_hat(), 0.141 * kInch);
+  int flange = 0;
+  for (const auto& p : samples) flange += std::fabs(p.z) < 1e-12;
+  EXPECT_GT(flange, 0);
+  EXPECT_EQ(m.sim.lamina()->bondline_bonds, 10LL * flange);  // 10 nodes along x
+}
+
+TEST(HatStringer, ReferenceStateAndRigidMotionsGiveNoForce) {
+  Model m;
+  const double at_rest = m.max_force();
+  m.deform([](std::array<double, 3> p) {
+    p[0] *= 1 + 1e-3;
+    return p;
+  });
+  const double reference = m.max_force();
+  EXPECT_LT(at_rest / reference, 1e-9);
+  const double angle = 0.5;
+  const double axis[3] = {1 / std::sqrt(3.0), -1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+  m.deform([&](std::array<double, 3> p) {
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    const double dot = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
+    const double cross[3] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
+                             axis[0] * p[1] - axis[1] * p[0]};
+    std::array<double, 3> q;
+    for (int d = 0; d < 3; ++d) q[d] = p[d] * cs + cross[d] * sn + axis[d] * dot * (1 - cs) + 0.01;
+    return q;
+  });
+  const double rotated = m.max_force();
+  std::printf("max force at rest %.3e, rotated %.3e, stretched %.3e\n", at_rest, rotated,
+              reference);
+  EXPECT_LT(rotated / reference, 1e-8);
+}
+
+TEST(HatStringer, ForcesAreTheEnergyGradient) {
+  Model m;
+  m.deform([](std::array<double, 3> p) {
+    const double x = p[0] / 0.01, y = p[1] / 0.01;  // 1 cm units
+    return std::array<double, 3>{
+        p[0] * (1 + 2e-3 + 3e-4 * x * y) + 1e-3 * p[1] + 2e-2 * p[2] * (1 + 0.5 * x),
+        p[1] * (1 - 1e-3) + 5e-4 * p[0] * x - 3e-2 * p[2] * (1 + 0.5 * y),
+        p[2] * (1 + 4e-3) + 1e-3 * p[0] * (x - 0.5 * y) + 2e-4 * p[1] * y};
+  });
+  const auto& lam = *m.sim.lamina();
+  auto y = m.sim.bond_data().y;
+  const int n = m.sim.nodes().count;
+  auto energy = [&] {
+    return lamina_strain_energy(lam, m.sim.nodes().x, y, m.sim.nodes().volume, n);
+  };
+  VectorField f("f", n);
+  for (int pass = 0; pass < 2; ++pass) {
+    compute_lamina_forces(lam, m.sim.nodes().x, y, VectorField(), m.sim.nodes().volume, f, n);
+  }
+  auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().volume);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().x);
+  auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().region);
+  auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().layer);
+  // Stringer nodes near x = 0: the innermost layer on the left flange's end (bondline), in
+  // the left foot's corner, and a mid-layer node half-way up the left web.
+  const double base = 0.0864 * kInch;
+  auto find = [&](int want_layer, double want_y, double want_z) {
+    int best = -1;
+    double d2 = 1e300;
+    for (int i = 0; i < n; ++i) {
+      if (region(i) != 1 || layer(i) != want_layer) continue;
+      const double r2 =
+          hx(i, 0) * hx(i, 0) + std::pow(hx(i, 1) - want_y, 2) + std::pow(hx(i, 2) - want_z, 2);
+      if (r2 < d2) {
+        d2 = r2;
+        best = i;
+      }
+    }
+    return best;
+  };
+  const int bondline = find(3, -0.9 * kInch, base);
+  const int corner = find(3, -0.7 * kInch, base + 0.05 * kInch);
+  const int web = find(1, -0.55 * kInch, base + 0.35 * kInch);
+  for (int node : {bondline, corner, web}) {
+    ASSERT_GE(node, 0);
+    const double h = 1e-9;
+    double scale = 0;
+    for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
+    for (int d = 0; d < 3; ++d) {
+      auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
+      const double y0 = hy(node, d);
+      hy(node, d) = y0 + h;
+      Kokkos::deep_copy(y, hy);
+      const double up = energy();
+      hy(node, d) = y0 - h;
+      Kokkos::deep_copy(y, hy);
+      const double down = energy();
+      hy(node, d) = y0;
+      Kokkos::deep_copy(y, hy);
+      const double gradient_force = -(up - down) / (2 * h) / hv(node);
+      std::printf("node %d direction %d: kernel %.8e, -dE/dy %.8e\n", node, d, hf(node, d),
+                  gradient_force);
+      EXPECT_NEAR(hf(node, d), gradient_force, 1e-6 * scale) << node << " " << d;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pdimpact

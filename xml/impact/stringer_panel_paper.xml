@@ -1,0 +1,113 @@
+<!-- The reference paper's configured panel: the flat panel of flat_panel_paper.xml (IM7/8552
+     skin [45/0/-45/90]3s in 8 sublaminates, 0.141 in spacing, horizon 2.015 dx, 106 x 106
+     spacings, held outside a 14.1 in window) with a co-cured hat stringer along x through its
+     centre: 12 plies of 33/50/17 (our stacking, see xml/laminates/paper_layups.xml), 1.4 in
+     high, 5.4 in wide, 1.4 in flanges, 1.2 in crown, 0.25 in corner radii, its flanges bonded to
+     the skin by interply bonds with the same G_Ic and G_IIc. Struck on the crown (the stringer
+     side) at the panel centre by the 2.0 in, 91 g projectile.
+     The stringer is smeared into 4 sublaminates (0/45/-45/90 shares kept exactly: A of the
+     12 plies), not the paper's 8: with the rate term the explicit step falls with the square
+     of the thinnest layer, and 8 sublaminates of this layup (0.0072 in layers) give a step of
+     4.2e-9 s, nine times the flat panel's (a shot would take about two hours here); 4 give
+     2.3e-8 s. 110,240 nodes (the skin's 89,888 and 4 x 48 x 106 on the stringer; with 8
+     stringer layers 130,592, the paper's "about 130,000").
+     Calibration: none here. The rate term's tau is the flat panel's; the contact stiffness is
+     set to the flat panel's default (its derived value, from the flat panel's stiffest node), so
+     both panels see the same contact penalty. -->
+<ParameterList name="pdimpact">
+  <Parameter name="Title" type="string" value="IM7/8552 skin-stringer panel, paper resolution"/>
+  <ParameterList name="Discretization">
+    <Parameter name="Grid Spacing" type="string" value="0.141 in"/>
+    <Parameter name="Horizon" type="string" value="2.015 dx"/>
+  </ParameterList>
+  <ParameterList name="Materials">
+    <ParameterList name="IM7_8552">
+      <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
+      <!-- The rate term's tau (D = tau x stiffness): the paper gives no D, so it is the one
+           parameter calibrated here, on this flat panel's V50 (as the paper calibrated on the
+           unconfigured panel); the same value as flat_panel_paper.xml. -->
+      <Parameter name="Rate Time" type="string" value="0.16 us"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Laminates">
+    <ParameterList name="skin">
+      <Parameter name="Material" type="string" value="IM7_8552"/>
+      <Parameter name="Layup" type="string" value="[45/0/-45/90]3s"/>
+      <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
+      <Parameter name="Sublaminates" type="int" value="8"/>
+    </ParameterList>
+    <ParameterList name="stringer">
+      <Parameter name="Material" type="string" value="IM7_8552"/>
+      <Parameter name="Layup" type="string" value="[45/-45/0/0/90/45/-45/90/0/0/-45/45]"/>
+      <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
+      <Parameter name="Sublaminates" type="int" value="4"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Regions">
+    <ParameterList name="skin">
+      <Parameter name="Shape" type="string" value="Laminate"/>
+      <Parameter name="Laminate" type="string" value="skin"/>
+      <Parameter name="Length" type="string" value="14.946 in"/>
+      <Parameter name="Width" type="string" value="14.946 in"/>
+    </ParameterList>
+    <!-- On the skin's top surface (z = 0.0864 in), dimensions as the schema's defaults spell
+         them out. -->
+    <ParameterList name="stringer">
+      <Parameter name="Shape" type="string" value="Hat Stringer"/>
+      <Parameter name="Laminate" type="string" value="stringer"/>
+      <Parameter name="Center" type="string" value="0 0 0.0864 in"/>
+      <Parameter name="Length" type="string" value="14.946 in"/>
+      <Parameter name="Width" type="string" value="5.4 in"/>
+      <Parameter name="Height" type="string" value="1.4 in"/>
+      <Parameter name="Flange Width" type="string" value="1.4 in"/>
+      <Parameter name="Crown Width" type="string" value="1.2 in"/>
+      <Parameter name="Corner Radius" type="string" value="0.25 in"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Node Sets">
+    <ParameterList name="under frame">
+      <Parameter name="Shape" type="string" value="Frame"/>
+      <Parameter name="Lower Corner" type="string" value="-7.5 -7.5 -1 in"/>
+      <Parameter name="Upper Corner" type="string" value="7.5 7.5 2 in"/>
+      <Parameter name="Window Lower" type="string" value="-7.05 -7.05 in"/>
+      <Parameter name="Window Upper" type="string" value="7.05 7.05 in"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Boundary Conditions">
+    <ParameterList name="clamp">
+      <Parameter name="Type" type="string" value="Fixed"/>
+      <Parameter name="Node Set" type="string" value="under frame"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Impactor">
+    <Parameter name="Shape" type="string" value="Hemispherical Cylinder"/>
+    <Parameter name="Radius" type="string" value="1 in"/>
+    <Parameter name="Length" type="string" value="1 in"/>
+    <Parameter name="Mass" type="string" value="91 g"/>
+    <!-- The nose 0.064 in above the crown (its outer surface at z = 1.4864 in), as on the flat
+         panel. -->
+    <Parameter name="Position" type="string" value="0 0 2.55 in"/>
+    <Parameter name="Velocity" type="string" value="0 0 -400 ft/s"/>
+    <Parameter name="Contact Stiffness" type="string" value="5.766e8 N/m"/>
+  </ParameterList>
+  <!-- A skin of twice the contact distance: few pairs between the thin layers, and a rebuild
+       every few tens of steps instead of every few. -->
+  <ParameterList name="Short-Range Forces">
+    <Parameter name="Skin Factor" type="double" value="2"/>
+  </ParameterList>
+  <ParameterList name="Ballistic Limit">
+    <Parameter name="Lower Velocity" type="string" value="360 ft/s"/>
+    <Parameter name="Upper Velocity" type="string" value="440 ft/s"/>
+    <Parameter name="Tolerance" type="string" value="40 ft/s"/>
+  </ParameterList>
+  <ParameterList name="Solver">
+    <Parameter name="End Time" type="string" value="3 ms"/>
+    <!-- Near V50 the panel springs back for milliseconds with the projectile on it: a shot is
+         a rebound once the projectile moves backwards. -->
+    <Parameter name="Rebound At Reversal" type="bool" value="true"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Snapshots" type="int" value="20"/>
+    <Parameter name="History Interval" type="int" value="20"/>
+  </ParameterList>
+</ParameterList>
