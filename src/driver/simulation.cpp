@@ -300,7 +300,7 @@ std::size_t Simulation::node_bytes() const {
       bytes += v.span() * sizeof(double);
     }
     bytes += (m.layer.span() + m.frame_stress.span()) * sizeof(double) +
-             m.interply_begin.span() * sizeof(std::int64_t);
+             (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
   }
   return bytes;
 }
@@ -311,9 +311,11 @@ std::size_t Simulation::bond_bytes() const {
                       bonds_.broken.span() * sizeof(std::uint8_t);
   if (lamina_) {
     const LaminaModel& m = *lamina_;
-    bytes += (m.micromodulus.span() + m.limit_tension.span() + m.limit_compression.span()) *
+    bytes += (m.micromodulus.span() + m.limit_tension.span() + m.limit_compression.span() +
+              m.interply_reference.span() + m.pair_result.span()) *
                  sizeof(double) +
-             m.family.span() * sizeof(std::uint8_t);
+             m.interply_pair.span() * sizeof(int) +
+             (m.family.span() + m.pair_broken.span()) * sizeof(std::uint8_t);
   }
   return bytes;
 }

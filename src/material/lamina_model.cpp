@@ -287,7 +287,29 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   std::vector<std::int64_t> slot(n + 1, 0);
   for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
   model.interply_slot = device(slot, "pdimpact::lamina_interply_slot");
-  model.interply_reference = PlaneField("pdimpact::lamina_interply_reference", slot[n]);
+  // Pair ids: numbered from the lower node; the upper node's copy finds its partner bond.
+  std::vector<int> pair(slot[n], -1);
+  int pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    for (auto b = interply_begin[i]; b < new_offsets[i + 1]; ++b) {
+      if (new_neighbors[b] > i) pair[slot[i] + b - interply_begin[i]] = pairs++;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (auto b = interply_begin[i]; b < new_offsets[i + 1]; ++b) {
+      const int j = new_neighbors[b];
+      if (j > i) continue;
+      for (auto c = interply_begin[j]; c < new_offsets[j + 1]; ++c) {
+        if (new_neighbors[c] == i)
+          pair[slot[i] + b - interply_begin[i]] = pair[slot[j] + c - interply_begin[j]];
+      }
+    }
+  }
+  model.interply_pair = device(pair, "pdimpact::lamina_interply_pair");
+  model.interply_reference = PlaneField("pdimpact::lamina_interply_reference", pairs);
+  model.pair_result = Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace>(
+      "pdimpact::lamina_pair_result", pairs);
+  model.pair_broken = FlagField("pdimpact::lamina_pair_broken", pairs);
   set_interply_reference(model, nodes.x, nodes.volume, n);
   return model;
 }

@@ -110,9 +110,10 @@ struct LaminaView {
                                                   const layer_frame::PairFrame& p,
                                                   const double yy[3], double il, double gamma[3],
                                                   double tau[3]) const {
-    const std::int64_t slot = m.interply_slot(i) + (b - m.interply_begin(i));
-    gamma[0] = (layer_frame::dot3(p.u, yy) - m.interply_reference(slot, 0)) * il;
-    gamma[1] = (layer_frame::dot3(p.w, yy) - m.interply_reference(slot, 1)) * il;
+    const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
+    const double sign = j > i ? 1.0 : -1.0;  // the reference is stored from the lower node
+    gamma[0] = (layer_frame::dot3(p.u, yy) - sign * m.interply_reference(pair, 0)) * il;
+    gamma[1] = (layer_frame::dot3(p.w, yy) - sign * m.interply_reference(pair, 1)) * il;
     gamma[2] = 0;
     double si[4], sj[4];
     shear_tensor(i, si);
@@ -152,21 +153,23 @@ struct LaminaView {
     return s;
   }
 
-  /// Pass 2 for node i, interply bonds: normal c_n eps and the shear in the pair frame, with
-  /// failure by (eps / eps_Ic)^2 + gamma . S gamma / w_IIc >= 1 (see lamina_model.cpp). Writes
-  /// these forces to `force` and the node's frame stress Q / V: the shear energy E_p =
-  /// gamma . S gamma |xi| V_i V_j / 2 of a pair has dE/dR = V_i V_j Y (x) tau, which the adjoints
-  /// carry to dE/dF of both nodes (each end computes the same pair values, so no scatter).
+  /// Pass 2a for node i, its interply pairs with j > i (each pair is computed once): normal
+  /// c_n eps and the shear in the pair frame, with failure by (eps / eps_Ic)^2 + gamma . S gamma
+  /// / w_IIc >= 1 (see lamina_model.cpp). Stores the pair's force per V_i V_j, g (force density
+  /// on i: g V_j; on j: -g V_i), and dE/d(t_i + t_j), dE/d(n_i + n_j): the shear energy E_p =
+  /// gamma . S gamma |xi| V_i V_j / 2 has dE/dR = V_i V_j Y (x) tau, the same from both ends.
   template <bool with_rate>
-  KOKKOS_INLINE_FUNCTION void interply_forces(int i, const VectorField& force) const {
-    double f[3] = {0, 0, 0}, gt[3] = {0, 0, 0}, gn[3] = {0, 0, 0};
+  KOKKOS_INLINE_FUNCTION void interply_pairs(int i) const {
     const double vi = volume(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
       const int j = m.bonds.neighbors(b);
+      if (j < i || m.bonds.broken(b)) continue;
+      const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
       double yy[3];
       for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
       const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
+      double* out = &m.pair_result(pair, 0);
+      for (int k = 0; k < 9; ++k) out[k] = 0;
       if (!(r > 0)) continue;
       const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
       double axial = m.micromodulus(b) * eps;
@@ -184,19 +187,39 @@ struct LaminaView {
       const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
       if (open * open + slide >= 1.0) {
         m.bonds.broken(b) = 1;
+        m.pair_broken(pair) = 1;
         continue;
       }
-      const double vj = volume(j), scale = axial * vj * inv_r;
-      double gu[3], gw[3], pt[3], pn[3];
+      const double vj = volume(j), scale = axial * inv_r;
+      double gu[3], gw[3];
       for (int d = 0; d < 3; ++d) {
-        f[d] += (p.u[d] * tau[0] + p.w[d] * tau[1]) * vj + scale * yy[d];
+        out[d] = p.u[d] * tau[0] + p.w[d] * tau[1] + scale * yy[d];
         gu[d] = vi * vj * tau[0] * yy[d];
         gw[d] = vi * vj * tau[1] * yy[d];
       }
-      layer_frame::pair_frame_adjoint(p, gu, gw, pt, pn);
+      layer_frame::pair_frame_adjoint(p, gu, gw, out + 3, out + 6);
+    }
+  }
+
+  /// Pass 2b for node i: sums its pairs' forces into `force` and their frame derivatives into
+  /// the node's frame stress Q / V (the adjoints carry them to dE/dF); marks the copies of the
+  /// bonds its neighbours broke in pass 2a.
+  KOKKOS_INLINE_FUNCTION void interply_forces(int i, const VectorField& force) const {
+    double f[3] = {0, 0, 0}, gt[3] = {0, 0, 0}, gn[3] = {0, 0, 0};
+    const double vi = volume(i);
+    for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
+      if (m.bonds.broken(b)) continue;
+      const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
+      if (m.pair_broken(pair)) {
+        m.bonds.broken(b) = 1;
+        continue;
+      }
+      const int j = m.bonds.neighbors(b);
+      const double scale = j > i ? volume(j) : -volume(j);  // g V_j on the lower node
       for (int d = 0; d < 3; ++d) {
-        gt[d] += pt[d];
-        gn[d] += pn[d];
+        f[d] += scale * m.pair_result(pair, d);
+        gt[d] += m.pair_result(pair, 3 + d);
+        gn[d] += m.pair_result(pair, 6 + d);
       }
     }
     for (int d = 0; d < 3; ++d) force(i, d) = f[d];
@@ -306,13 +329,16 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
   }
   if (model.has_rate) {
     Kokkos::parallel_for(
-        "pdimpact::lamina_interply_forces", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.interply_forces<true>(i, force); });
+        "pdimpact::lamina_interply_pairs", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.interply_pairs<true>(i); });
   } else {
     Kokkos::parallel_for(
-        "pdimpact::lamina_interply_forces", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.interply_forces<false>(i, force); });
+        "pdimpact::lamina_interply_pairs", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.interply_pairs<false>(i); });
   }
+  Kokkos::parallel_for(
+      "pdimpact::lamina_interply_forces", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { v.interply_forces(i, force); });
   auto in_layer = [&](auto with_rate, auto with_frames) {
     Kokkos::parallel_for(
         "pdimpact::lamina_in_layer_forces", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
@@ -342,12 +368,13 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
         const LaminaModel& m = v.m;
         for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
           const int j = m.bonds.neighbors(b);
+          if (j < i) continue;
           const layer_frame::PairFrame p = v.pair_frame(i, j);
           double xi[3];
           for (int d = 0; d < 3; ++d) xi[d] = x(j, d) - x(i, d);
-          const std::int64_t slot = m.interply_slot(i) + (b - m.interply_begin(i));
-          reference(slot, 0) = layer_frame::dot3(p.u, xi);
-          reference(slot, 1) = layer_frame::dot3(p.w, xi);
+          const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
+          reference(pair, 0) = layer_frame::dot3(p.u, xi);
+          reference(pair, 1) = layer_frame::dot3(p.w, xi);
         }
       });
 }

@@ -40,8 +40,11 @@ std::string skin_stringer_deck() {
                list("skin", param("Material", "IM7") + param("Layup", "[45/0/-45/90]s") +
                                 param("Ply Thickness", "0.0216 in") +
                                 param("Sublaminates", "8", "int")) +
-                   list("hat", param("Material", "IM7") + param("Layup", "[45/0/-45/90]") +
-                                   param("Ply Thickness", "0.0216 in") +
+                   // The paper's stringer plies in 4 sublaminates of 0.0216, 0.0288, 0.0144
+                   // and 0.0216 in: node volumes differ across every interface.
+                   list("hat", param("Material", "IM7") +
+                                   param("Layup", "[45/-45/0/0/90/45/-45/90/0/0/-45/45]") +
+                                   param("Ply Thickness", "0.0072 in") +
                                    param("Sublaminates", "4", "int"))) +
           list("Regions",
                list("skin", param("Shape", "Laminate") + param("Laminate", "skin") +

@@ -98,7 +98,7 @@
   <ParameterList name="Ballistic Limit">
     <Parameter name="Lower Velocity" type="string" value="360 ft/s"/>
     <Parameter name="Upper Velocity" type="string" value="440 ft/s"/>
-    <Parameter name="Tolerance" type="string" value="40 ft/s"/>
+    <Parameter name="Tolerance" type="string" value="20 ft/s"/>
   </ParameterList>
   <ParameterList name="Solver">
     <Parameter name="End Time" type="string" value="3 ms"/>

@@ -39,11 +39,17 @@ struct LaminaModel {
   bool has_rate = false;             // some node has tau > 0
   bool has_interply = false;         // some layers are bonded (frames and frame forces)
   std::int64_t bondline_bonds = 0;   // interply bonds across skin-stringer bondlines
-  // Per interply bond, from interply_slot(i) + (b - interply_begin(i)): the reference bond
-  // vector's tangential (u, w) components in its pair frame (layer_frame.hpp), so that the
-  // reference state has no shear however the layers are curved.
+  // Interply pairs, each computed once (by its lower-numbered node): per node the first slot of
+  // its interply bonds (bond b's slot is interply_slot(i) + b - interply_begin(i)), per slot
+  // the pair, and per pair the reference bond vector's tangential (u, w) components in its
+  // pair frame (layer_frame.hpp; from the lower node, so that the reference state has no shear
+  // however the layers curve), the pass 2a results (force per V_i V_j, frame derivatives) and
+  // a broken flag.
   OffsetField interply_slot;
+  IndexField interply_pair;
   PlaneField interply_reference;
+  Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace> pair_result;
+  FlagField pair_broken;
   ScalarField theta;            // scratch: in-layer dilatation
   ScalarField dilatation_term;  // scratch: 2 k theta / m, the dilatation's bond force scale
   // Scratch: each node's layer frame record (solver/layer_frame.hpp) and frame stress
