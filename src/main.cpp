@@ -23,6 +23,8 @@ const char* kUsage =
     "  --output DIR     write output to DIR instead of the deck's Output/Directory\n"
     "  --restart FILE   run: go on from a checkpoint.h5 of the same deck (Output/Checkpoint\n"
     "                   Interval); write the output elsewhere (--output)\n"
+    "  --resume         v50: take the shots an interrupted series left in the output\n"
+    "                   directory's shots.csv instead of running them again\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
 /// Plots of a V50 series with the post-processing script, when Python with matplotlib is there.
@@ -36,7 +38,7 @@ int plot_ballistic_limit(const std::string& dir) {
 }
 
 int run_command(const std::string& command, const std::string& deck_file,
-                const std::string& output_directory, const std::string& restart) {
+                const std::string& output_directory, const std::string& restart, bool resume) {
   const auto deck = pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema());
   if (command == "v50") {
     std::string dir = output_directory;
@@ -44,7 +46,7 @@ int run_command(const std::string& command, const std::string& deck_file,
       dir = deck_file.substr(deck_file.find_last_of('/') + 1);
       dir = dir.substr(0, dir.rfind('.')) + "_v50";
     }
-    pdimpact::run_ballistic_limit(deck, dir, std::cout);
+    pdimpact::run_ballistic_limit(deck, dir, std::cout, resume);
     return plot_ballistic_limit(dir);
   }
   pdimpact::Simulation simulation(deck);
@@ -82,11 +84,14 @@ int main(int argc, char* argv[]) {
     return 2;
   }
   std::string output_directory, restart;
+  bool resume = false;
   for (int a = 3; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
       output_directory = argv[++a];
     } else if (!std::strcmp(argv[a], "--restart") && a + 1 < argc && command == "run") {
       restart = argv[++a];
+    } else if (!std::strcmp(argv[a], "--resume") && command == "v50") {
+      resume = true;
     } else if (std::strncmp(argv[a], "--kokkos", 8) != 0) {
       std::cerr << "pdimpact " << command << ": unknown option '" << argv[a] << "'\n" << kUsage;
       return 2;
@@ -99,7 +104,7 @@ int main(int argc, char* argv[]) {
   }
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {
-    return run_command(command, argv[2], output_directory, restart);
+    return run_command(command, argv[2], output_directory, restart, resume);
   } catch (const pdimpact::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

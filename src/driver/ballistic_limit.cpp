@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -111,8 +112,34 @@ void fit_lambert_jonas(BallisticLimit& r) {
   }
 }
 
+/// The shots of an earlier series' shots.csv (empty when there is none).
+std::vector<Shot> read_table(const std::string& path) {
+  std::vector<Shot> shots;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cell;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cell.push_back(c);
+    if (cell.size() != 9) throw RunError(path + ": a row without the 9 columns of a shots table");
+    Shot s;
+    s.impact_velocity = std::stod(cell[1]);
+    s.residual_velocity = std::stod(cell[3]);
+    for (Outcome o : {Outcome::Perforation, Outcome::Rebound, Outcome::Embedded}) {
+      if (cell[4] == to_string(o)) s.outcome = o;
+    }
+    s.absorbed_energy = std::stod(cell[5]);
+    s.peak_force = std::stod(cell[6]);
+    s.wall_seconds = std::stod(cell[7]);
+    s.directory = cell[8];
+    shots.push_back(s);
+  }
+  return shots;
+}
+
 BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& directory,
-                                   std::ostream& log) {
+                                   std::ostream& log, bool resume) {
   const input::Section root = deck.root();
   if (!root.has_sublist("Impactor")) root.fail("Impactor", "pdimpact v50 needs an impactor");
   if (!root.has_sublist("Ballistic Limit")) {
@@ -125,10 +152,22 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
     root.sublist("Impactor").fail("Velocity", "must be non-zero: it sets the direction");
 
   output::make_directory(directory);
+  const std::vector<Shot> earlier =
+      resume ? read_table(directory + "/shots.csv") : std::vector<Shot>();
   BallisticLimit r;
   auto shoot = [&](double speed) {
     char name[64], velocity[160];
     std::snprintf(name, sizeof name, "shot_%02zu", r.shots.size() + 1);
+    const std::size_t k = r.shots.size();
+    if (k < earlier.size() && earlier[k].directory == name &&
+        std::fabs(earlier[k].impact_velocity - speed) <= 1e-9 * speed &&
+        earlier[k].outcome != Outcome::Undecided) {
+      r.shots.push_back(earlier[k]);
+      update_bracket(r);
+      log << "== " << name << ": " << speed << " m/s (" << speed / kFoot
+          << " ft/s), from shots.csv: " << to_string(earlier[k].outcome) << std::endl;
+      return earlier[k].outcome == Outcome::Perforation;
+    }
     std::snprintf(velocity, sizeof velocity, "%.17g %.17g %.17g m/s", v0[0] / speed0 * speed,
                   v0[1] / speed0 * speed, v0[2] / speed0 * speed);
     log << "== " << name << ": " << speed << " m/s (" << speed / kFoot << " ft/s)" << std::endl;

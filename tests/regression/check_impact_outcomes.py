@@ -3,7 +3,8 @@
 xml/impact/flat_panel_quick.xml, xml/impact/stringer_panel_quick.xml):
 - the impactor rebounds at a low speed and perforates at a high one (pdimpact run, summary.txt);
 - with --series, `pdimpact v50` on those two speeds writes its table, V50 bracket (their middle),
-  fit and plots.
+  fit and plots; cut back to its first shot, `--resume` takes that shot from the table, runs the
+  second again and gives the same result.
 
 usage: check_impact_outcomes.py <pdimpact> <deck> <work directory> <low> <high> [--series]
        (speeds in m/s; they replace the deck's impactor velocity "0 0 -<v> <unit>")
@@ -64,7 +65,20 @@ def main():
     assert float(limit["v50_m_s"]) == 0.5 * (low + high) and limit["bracketed"] == "yes", limit
     for png in ("v50_residual.png", "v50_velocity_histories.png", "damage_shot_01.png"):
         assert os.path.getsize(os.path.join(out, png)) > 1000, png
-    print("2 passed, 0 failed")
+
+    # An interrupted series (its table cut after the first shot, no v50.txt) resumed: the first
+    # shot comes from the table, the second is run again, and the result is the same.
+    table = open(os.path.join(out, "shots.csv")).read().splitlines()
+    expected = open(os.path.join(out, "v50.txt")).read()
+    with open(os.path.join(out, "shots.csv"), "w") as f:
+        f.write("\n".join(table[:2]) + "\n")
+    os.remove(os.path.join(out, "v50.txt"))
+    log = subprocess.run([exe, "v50", series, "--output", out, "--resume"], env=env, check=True,
+                         capture_output=True, text=True, timeout=600).stdout
+    assert "shot_01: " in log and "from shots.csv: rebound" in log, log
+    assert "shot_02" in log and log.count("from shots.csv") == 1, log
+    assert open(os.path.join(out, "v50.txt")).read() == expected
+    print("3 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -37,9 +37,11 @@ struct BallisticLimit {
 
 input::SchemaPtr ballistic_limit_schema();
 
-/// Runs the series, writing each shot under `directory`/shot_NN, shots.csv and v50.txt.
+/// Runs the series, writing each shot under `directory`/shot_NN, shots.csv and v50.txt. With
+/// `resume`, shots already in `directory`/shots.csv (an interrupted series of the same deck)
+/// are taken from it when the series reaches them at the same speed, not run again.
 BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& directory,
-                                   std::ostream& log);
+                                   std::ostream& log, bool resume = false);
 
 /// Least-squares Lambert-Jonas fit (p = 2) of the perforating shots, with v_bl searched in
 /// [highest_stopped, lowest_perforated].
