@@ -18,6 +18,7 @@
 #include <cstdio>
 
 #include "deck_text.hpp"
+#include "energy_gradient.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/geometry/hat_profile.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
@@ -166,15 +167,10 @@ TEST(HatStringer, ForcesAreTheEnergyGradient) {
   const auto& lam = *m.sim.lamina();
   auto y = m.sim.bond_data().y;
   const int n = m.sim.nodes().count;
-  auto energy = [&] {
-    return lamina_strain_energy(lam, m.sim.nodes().x, y, m.sim.nodes().volume, n);
-  };
   VectorField f("f", n);
   for (int pass = 0; pass < 2; ++pass) {
     compute_lamina_forces(lam, m.sim.nodes().x, y, VectorField(), m.sim.nodes().volume, f, n);
   }
-  auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().volume);
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().x);
   auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().region);
   auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().layer);
@@ -199,26 +195,7 @@ TEST(HatStringer, ForcesAreTheEnergyGradient) {
   const int corner = find(3, -0.7 * kInch, base + 0.05 * kInch);
   const int web = find(1, -0.55 * kInch, base + 0.35 * kInch);
   for (int node : {bondline, corner, web}) {
-    ASSERT_GE(node, 0);
-    const double h = 1e-9;
-    double scale = 0;
-    for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
-    for (int d = 0; d < 3; ++d) {
-      auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
-      const double y0 = hy(node, d);
-      hy(node, d) = y0 + h;
-      Kokkos::deep_copy(y, hy);
-      const double up = energy();
-      hy(node, d) = y0 - h;
-      Kokkos::deep_copy(y, hy);
-      const double down = energy();
-      hy(node, d) = y0;
-      Kokkos::deep_copy(y, hy);
-      const double gradient_force = -(up - down) / (2 * h) / hv(node);
-      std::printf("node %d direction %d: kernel %.8e, -dE/dy %.8e\n", node, d, hf(node, d),
-                  gradient_force);
-      EXPECT_NEAR(hf(node, d), gradient_force, 1e-6 * scale) << node << " " << d;
-    }
+    test::expect_force_is_energy_gradient(lam, m.sim.nodes(), y, f, node);
   }
 }
 

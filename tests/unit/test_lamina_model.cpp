@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "deck_text.hpp"
+#include "energy_gradient.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
@@ -195,9 +196,6 @@ TEST(LaminaModel, ForcesAreTheEnergyGradient) {
   });
   const auto& lam = *sim.lamina();
   auto y = sim.bond_data().y;
-  auto energy = [&] {
-    return lamina_strain_energy(lam, sim.nodes().x, y, sim.nodes().volume, sim.nodes().count);
-  };
   VectorField f("f", sim.nodes().count);
   // Twice: bonds strained past their limits break in the first call (after its first pass
   // has counted them), so the second sees the same bonds as the energy.
@@ -205,30 +203,10 @@ TEST(LaminaModel, ForcesAreTheEnergyGradient) {
     compute_lamina_forces(lam, sim.nodes().x, y, VectorField(), sim.nodes().volume, f,
                           sim.nodes().count);
   }
-  auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
   const int interior = centre_node(sim, 3), top = centre_node(sim, 0);
   const int edge = 0;  // the lattice's first node: a corner of the bottom layer
   for (int node : {interior, top, edge}) {
-    const double h = 1e-9;
-    double scale = 0;
-    for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
-    for (int d = 0; d < 3; ++d) {
-      auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
-      const double y0 = hy(node, d);
-      hy(node, d) = y0 + h;
-      Kokkos::deep_copy(y, hy);
-      const double up = energy();
-      hy(node, d) = y0 - h;
-      Kokkos::deep_copy(y, hy);
-      const double down = energy();
-      hy(node, d) = y0;
-      Kokkos::deep_copy(y, hy);
-      const double gradient_force = -(up - down) / (2 * h) / hv(node);
-      std::printf("node %d direction %d: kernel %.8e, -dE/dy %.8e\n", node, d, hf(node, d),
-                  gradient_force);
-      EXPECT_NEAR(hf(node, d), gradient_force, 1e-6 * scale) << node << " " << d;
-    }
+    test::expect_force_is_energy_gradient(lam, sim.nodes(), y, f, node);
   }
 }
 
