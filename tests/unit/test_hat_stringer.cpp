@@ -18,7 +18,7 @@
 #include <cstdio>
 
 #include "deck_text.hpp"
-#include "energy_gradient.hpp"
+#include "lamina_test_support.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/geometry/hat_profile.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
@@ -100,24 +100,9 @@ struct Model {
   Model() : sim(input::Deck::parse(skin_stringer_deck(), "hat.xml", *deck_schema())) {}
   template <class Map>
   void deform(Map map) {
-    auto y = Kokkos::create_mirror_view(sim.bond_data().y);
-    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
-    for (int i = 0; i < sim.nodes().count; ++i) {
-      const auto p = map(std::array<double, 3>{x(i, 0), x(i, 1), x(i, 2)});
-      for (int d = 0; d < 3; ++d) y(i, d) = p[d];
-    }
-    Kokkos::deep_copy(sim.bond_data().y, y);
+    test::deform(sim, map);
   }
-  double max_force() const {
-    VectorField f("f", sim.nodes().count);
-    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, VectorField(),
-                          sim.nodes().volume, f, sim.nodes().count);
-    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-    double m = 0;
-    for (int i = 0; i < sim.nodes().count; ++i)
-      m = std::max(m, std::sqrt(h(i, 0) * h(i, 0) + h(i, 1) * h(i, 1) + h(i, 2) * h(i, 2)));
-    return m;
-  }
+  double max_force() const { return test::max_lamina_force(sim); }
 };
 
 TEST(HatStringer, BondlineHasOneBondPerFlangeNode) {
@@ -140,15 +125,7 @@ TEST(HatStringer, ReferenceStateAndRigidMotionsGiveNoForce) {
   EXPECT_LT(at_rest / reference, 1e-9);
   const double angle = 0.5;
   const double axis[3] = {1 / std::sqrt(3.0), -1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
-  m.deform([&](std::array<double, 3> p) {
-    const double cs = std::cos(angle), sn = std::sin(angle);
-    const double dot = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
-    const double cross[3] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
-                             axis[0] * p[1] - axis[1] * p[0]};
-    std::array<double, 3> q;
-    for (int d = 0; d < 3; ++d) q[d] = p[d] * cs + cross[d] * sn + axis[d] * dot * (1 - cs) + 0.01;
-    return q;
-  });
+  m.deform([&](std::array<double, 3> p) { return test::rigidly_moved(p, axis, angle, 0.01); });
   const double rotated = m.max_force();
   std::printf("max force at rest %.3e, rotated %.3e, stretched %.3e\n", at_rest, rotated,
               reference);

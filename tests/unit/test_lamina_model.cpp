@@ -15,7 +15,7 @@
 #include <utility>
 
 #include "deck_text.hpp"
-#include "energy_gradient.hpp"
+#include "lamina_test_support.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
@@ -44,16 +44,7 @@ std::string laminate_deck(const std::string& layup, const std::string& extra = "
           list("Output", param("Snapshots", "0", "int")));
 }
 
-template <class Map>
-void deform(const Simulation& sim, Map map) {
-  auto y = Kokkos::create_mirror_view(sim.bond_data().y);
-  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
-  for (int i = 0; i < sim.nodes().count; ++i) {
-    const auto p = map(std::array<double, 3>{x(i, 0), x(i, 1), x(i, 2)});
-    for (int d = 0; d < 3; ++d) y(i, d) = p[d];
-  }
-  Kokkos::deep_copy(sim.bond_data().y, y);
-}
+using test::deform;
 
 /// Index of the node nearest the plate's centre in node layer `layer`.
 int centre_node(const Simulation& sim, int layer) {
@@ -128,16 +119,7 @@ TEST(LaminaModel, InteriorEnergyMatchesCalibratedStiffness) {
 TEST(LaminaModel, RigidRotationGivesNoForce) {
   Simulation sim(
       input::Deck::parse(laminate_deck("[45/0/-45/90]s"), "laminate.xml", *deck_schema()));
-  auto max_force = [&] {
-    VectorField f("f", sim.nodes().count);
-    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, VectorField(),
-                          sim.nodes().volume, f, sim.nodes().count);
-    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-    double m = 0;
-    for (int i = 0; i < sim.nodes().count; ++i)
-      m = std::max(m, std::sqrt(h(i, 0) * h(i, 0) + h(i, 1) * h(i, 1) + h(i, 2) * h(i, 2)));
-    return m;
-  };
+  auto max_force = [&] { return test::max_lamina_force(sim); };
   deform(sim, [](std::array<double, 3> p) {
     p[0] *= 1 + 1e-3;
     return p;
@@ -145,15 +127,7 @@ TEST(LaminaModel, RigidRotationGivesNoForce) {
   const double reference = max_force();
   const double angle = kPi / 6;
   const double axis[3] = {1 / std::sqrt(3.0), -1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
-  deform(sim, [&](std::array<double, 3> p) {
-    const double cs = std::cos(angle), sn = std::sin(angle);
-    const double dot = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
-    const double cross[3] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
-                             axis[0] * p[1] - axis[1] * p[0]};
-    std::array<double, 3> q;
-    for (int d = 0; d < 3; ++d) q[d] = p[d] * cs + cross[d] * sn + axis[d] * dot * (1 - cs) + 0.01;
-    return q;
-  });
+  deform(sim, [&](std::array<double, 3> p) { return test::rigidly_moved(p, axis, angle, 0.01); });
   EXPECT_LT(max_force() / reference, 1e-8);
 }
 
