@@ -4,11 +4,14 @@
 #include <sys/resource.h>
 
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/parallel/comm.hpp"
 
 namespace bench {
 
@@ -59,24 +62,31 @@ struct Timing {
   double kernel_ns_per_bond() const { return 1e9 * kernel_seconds / (stored_bonds * steps); }
 };
 
-/// Sets up the deck, takes three untimed warm-up steps, then times `steps` steps.
+/// Sets up the deck, takes three untimed warm-up steps, then times `steps` steps. Under MPI the
+/// figures are over all ranks (time: the slowest rank's; phases and memory: rank 0's), and only
+/// rank 0 prints (the benchmarks send the others' stdout to /dev/null).
 inline Timing time_steps(const std::string& deck_text, long steps, bool print_phases) {
+  namespace comm = pdimpact::comm;
   const auto deck = pdimpact::input::Deck::parse(deck_text, "benchmark", *pdimpact::deck_schema());
   Timing t;
   Kokkos::Timer setup;
   pdimpact::Simulation sim(deck);
-  t.setup_seconds = setup.seconds();
+  t.setup_seconds = comm::max(setup.seconds());
   for (int warm = 0; warm < 3; ++warm) sim.step();
   sim.timers().reset();
+  const double halo_before = static_cast<double>(sim.partition().halo.doubles_sent());
+  comm::max(0.0);  // start together
   Kokkos::Timer timer;
   for (long s = 0; s < steps; ++s) sim.step();
-  t.seconds = timer.seconds();
+  t.seconds = comm::max(timer.seconds());
   t.steps = steps;
-  t.nodes = sim.nodes().count;
-  t.stored_bonds = static_cast<double>(sim.bonds().count());
+  t.nodes = sim.global_node_count();
+  t.stored_bonds = comm::sum(static_cast<double>(sim.bonds().count()));
   for (const auto& [phase, seconds] : sim.timers().seconds()) {
     if (phase == "bond forces") t.kernel_seconds = seconds;
   }
+  const double halo = (sim.partition().halo.doubles_sent() - halo_before) / steps;
+  const double ghosts = sim.partition().ghosts(), owned = sim.nodes().owned;
   std::printf("  setup                 %.2f s\n", t.setup_seconds);
   std::printf("  node-steps/s          %.3e\n", t.nodes * steps / t.seconds);
   std::printf("  bond updates/s        %.3e   (stored bonds x steps / wall time)\n",
@@ -88,12 +98,29 @@ inline Timing time_steps(const std::string& deck_text, long steps, bool print_ph
                   100.0 * seconds / t.seconds);
     }
   }
+  if (comm::size() > 1) {
+    std::printf("  MPI ranks             %d x %d threads\n", comm::size(),
+                pdimpact::ExecSpace().concurrency());
+    std::printf("  owned nodes per rank  %.0f .. %.0f\n", comm::min(owned), comm::max(owned));
+    std::printf("  ghosts per rank       mean %.0f, max %.0f (%.3f per owned node at most)\n",
+                comm::sum(ghosts) / comm::size(), comm::max(ghosts),
+                comm::max(ghosts / std::max(owned, 1.0)));
+    std::printf("  halo sent per step    mean %.0f B, max %.0f B per rank; %.0f B in all\n",
+                8 * comm::sum(halo) / comm::size(), 8 * comm::max(halo), 8 * comm::sum(halo));
+  }
   std::printf("  broken bonds          %lld (breakage checked every step)\n",
               static_cast<long long>(sim.broken_bonds()));
-  std::printf("  model memory          %.1f B/node + %.2f B/stored bond = %.1f MiB\n",
-              sim.node_bytes() / t.nodes, sim.bond_bytes() / t.stored_bonds,
-              (sim.node_bytes() + sim.bond_bytes()) / 1048576.0);
+  std::printf("  model memory          %.1f B/node + %.2f B/stored bond = %.1f MiB%s\n",
+              static_cast<double>(sim.node_bytes()) / sim.nodes().count,
+              static_cast<double>(sim.bond_bytes()) / sim.bonds().count(),
+              (sim.node_bytes() + sim.bond_bytes()) / 1048576.0,
+              comm::size() > 1 ? " on rank 0 (local nodes incl. ghosts)" : "");
   return t;
+}
+
+/// Under MPI only rank 0 prints.
+inline void quiet_other_ranks() {
+  if (pdimpact::comm::rank() != 0 && !std::freopen("/dev/null", "w", stdout)) std::exit(1);
 }
 
 }  // namespace bench

@@ -50,6 +50,7 @@ int main(int argc, char* argv[]) {
   const int side = argc > 1 ? std::atoi(argv[1]) : 180;
   const long steps = argc > 2 ? std::atol(argv[2]) : 100;
   Kokkos::ScopeGuard kokkos(argc, argv);
+  bench::quiet_other_ranks();
   const int threads = pdimpact::ExecSpace().concurrency();
   std::printf("Lamina plate %d x %d x 8 layers, %d threads, %ld steps\n", side, side, threads,
               steps);

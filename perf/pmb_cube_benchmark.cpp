@@ -23,12 +23,15 @@ int main(int argc, char* argv[]) {
   const int side = std::atoi(argv[1]);
   const long steps = argc > 2 ? std::atol(argv[2]) : 50;
   Kokkos::ScopeGuard kokkos(argc, argv);
-  std::printf("PMB cube %d^3, %d threads, %ld steps\n", side, pdimpact::ExecSpace().concurrency(),
-              steps);
+  bench::quiet_other_ranks();
+  std::printf("PMB cube %d^3, %d rank(s) x %d threads, %ld steps\n", side, pdimpact::comm::size(),
+              pdimpact::ExecSpace().concurrency(), steps);
   const bench::Timing t = bench::time_steps(bench::pmb_cube_deck(side, steps), steps, true);
   std::printf("  stored bonds per node %.1f\n", t.stored_bonds / t.nodes);
-  const double rss = bench::peak_rss_bytes();
-  std::printf("  peak RSS              %.1f MiB = %.1f B/node, %.2f B/stored bond\n",
-              rss / 1048576.0, rss / t.nodes, rss / t.stored_bonds);
+  // All ranks together (each builds the whole model at set-up, then keeps its part).
+  const double rss = pdimpact::comm::sum(bench::peak_rss_bytes());
+  std::printf("  peak RSS              %.1f MiB = %.1f B/node, %.2f B/stored bond%s\n",
+              rss / 1048576.0, rss / t.nodes, rss / t.stored_bonds,
+              pdimpact::comm::size() > 1 ? " (sum over ranks)" : "");
   return 0;
 }

@@ -33,6 +33,12 @@ add_library(pdimpact_core
   driver/check_report.cpp
   driver/checkpoint.cpp
   driver/ballistic_limit.cpp
+  parallel/comm.cpp
+  parallel/decomposition.cpp
+  parallel/halo.cpp
+  parallel/partition.cpp
+  parallel/local_model.cpp
+  parallel/gather.cpp
 )
 target_include_directories(pdimpact_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(pdimpact_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS}

@@ -5,12 +5,15 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/input/deck.hpp"
+#include "pdimpact/parallel/comm.hpp"
 
 namespace {
 
@@ -37,28 +40,68 @@ int plot_ballistic_limit(const std::string& dir) {
   return 0;
 }
 
+/// Runs `work` on every rank; where it throws on some, the lowest such rank prints its error
+/// and every rank returns that error's exit status, so that all ranks end (0: no error).
+template <class Work>
+int on_all_ranks(Work&& work) {
+  int code = 0;
+  std::string message;
+  try {
+    work();
+  } catch (const pdimpact::InputError& e) {
+    code = 1;
+    message = std::string("error: ") + e.what();
+  } catch (const pdimpact::RunError& e) {
+    code = 3;
+    message = std::string("run failed: ") + e.what();
+  } catch (const std::exception& e) {
+    code = 4;
+    message = std::string("internal error: ") + e.what();
+  }
+  const int ranks = pdimpact::comm::size(), rank = pdimpact::comm::rank();
+  const int first = pdimpact::comm::min(code ? rank : ranks);
+  if (first == ranks) return 0;
+  if (rank == first) {
+    std::cerr << message;
+    if (first > 0) std::cerr << " (on MPI rank " << first << " of " << ranks << ")";
+    std::cerr << "\n";
+  }
+  return std::stoi(pdimpact::comm::broadcast(std::to_string(code), first));
+}
+
 int run_command(const std::string& command, const std::string& deck_file,
                 const std::string& output_directory, const std::string& restart, bool resume) {
-  const auto deck = pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema());
+  std::ostream quiet(nullptr);  // ranks other than 0 print nothing
+  std::ostream& out = pdimpact::comm::root() ? std::cout : quiet;
+  std::optional<pdimpact::input::Deck> deck;
+  if (int code = on_all_ranks([&] {
+        deck.emplace(pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema()));
+      })) {
+    return code;
+  }
   if (command == "v50") {
     std::string dir = output_directory;
     if (dir.empty()) {
       dir = deck_file.substr(deck_file.find_last_of('/') + 1);
       dir = dir.substr(0, dir.rfind('.')) + "_v50";
     }
-    pdimpact::run_ballistic_limit(deck, dir, std::cout, resume);
-    return plot_ballistic_limit(dir);
+    pdimpact::run_ballistic_limit(*deck, dir, out, resume);
+    return pdimpact::comm::root() ? plot_ballistic_limit(dir) : 0;
   }
-  pdimpact::Simulation simulation(deck);
-  if (!output_directory.empty()) simulation.set_output_directory(output_directory);
-  if (!restart.empty()) simulation.restore_checkpoint(restart);
+  std::optional<pdimpact::Simulation> simulation;
+  if (int code = on_all_ranks([&] {
+        simulation.emplace(*deck);
+        if (!output_directory.empty()) simulation->set_output_directory(output_directory);
+        if (!restart.empty()) simulation->restore_checkpoint(restart);
+      })) {
+    return code;
+  }
   if (command == "check") {
-    std::cout << "Deck " << deck_file << " is valid. Fully defaulted deck:\n"
-              << deck.to_xml() << "\n";
-    simulation.print_check(std::cout);
+    out << "Deck " << deck_file << " is valid. Fully defaulted deck:\n" << deck->to_xml() << "\n";
+    simulation->print_check(out);
     return 0;
   }
-  simulation.run(std::cout);
+  simulation->run(out);
   return 0;
 }
 
@@ -103,16 +146,24 @@ int main(int argc, char* argv[]) {
     return 2;
   }
   Kokkos::ScopeGuard kokkos(argc, argv);
+  // Past set-up, an error may strike one rank while the others wait for it in a collective
+  // call: it ends them all (MPI_Abort) after printing.
+  const std::string where = pdimpact::comm::size() > 1
+                                ? " (on MPI rank " + std::to_string(pdimpact::comm::rank()) +
+                                      " of " + std::to_string(pdimpact::comm::size()) + ")"
+                                : "";
+  auto fail = [&](const char* kind, const char* what, int code) {
+    std::cerr << kind << what << where << "\n" << std::flush;
+    pdimpact::comm::abort_all(code);
+    return code;
+  };
   try {
     return run_command(command, argv[2], output_directory, restart, resume);
   } catch (const pdimpact::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    return fail("error: ", e.what(), 1);
   } catch (const pdimpact::RunError& e) {
-    std::cerr << "run failed: " << e.what() << "\n";
-    return 3;
+    return fail("run failed: ", e.what(), 3);
   } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << "\n";
-    return 4;
+    return fail("internal error: ", e.what(), 4);
   }
 }

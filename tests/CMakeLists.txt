@@ -17,6 +17,7 @@ add_executable(pdimpact_unit_tests
   unit/test_short_range.cpp
   unit/test_lamina_model.cpp
   unit/test_hat_stringer.cpp
+  unit/test_partition.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_definitions(pdimpact_unit_tests PRIVATE PDIMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -33,7 +34,7 @@ add_test(NAME cli_output_reads_back
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_output.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/output_check 4)
 add_test(NAME cli_threads_1_vs_2
-  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)
 add_test(NAME cli_impact_outcomes_and_v50
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
@@ -48,7 +49,7 @@ add_test(NAME cli_impact_outcomes_stringer
           ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
           ${CMAKE_CURRENT_BINARY_DIR}/impact_check_stringer 30.48 243.84)
 add_test(NAME cli_threads_1_vs_2_impact
-  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_impact)
 add_test(NAME cli_checkpoint_restart
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
@@ -85,7 +86,7 @@ add_test(NAME cli_hertz_indentation
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_hertz.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/verification/hertz_sphere.xml ${CMAKE_CURRENT_BINARY_DIR}/hertz)
 add_test(NAME cli_threads_1_vs_2_laminate
-  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_threads.py $<TARGET_FILE:pdimpact>
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_laminate)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
@@ -99,3 +100,35 @@ add_test(NAME parameter_reference_is_current
           -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/compare_help.cmake)
 set_tests_properties(cli_bad_decks cli_output_reads_back cli_default_deck_checks
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads")
+
+# MPI: 2 ranks x 1 thread give the 1-rank results (compare_runs.py states the bound), and bad
+# launches end every rank with a clear message.
+set(PDIMPACT_MPIEXEC_2 "${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe --allow-run-as-root")
+add_test(NAME mpi_1_vs_2_ranks_pmb
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_pmb
+          --mpiexec ${PDIMPACT_MPIEXEC_2})
+add_test(NAME mpi_1_vs_2_ranks_laminate_coupon
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_coupon
+          --mpiexec ${PDIMPACT_MPIEXEC_2})
+add_test(NAME mpi_1_vs_2_ranks_flat_panel_impact
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_flat
+          --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s")
+add_test(NAME mpi_1_vs_2_ranks_stringer_impact
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/ranks_stringer
+          --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s")
+add_test(NAME mpi_bad_launches
+  COMMAND ${regression}/check_bad_launches.sh $<TARGET_FILE:pdimpact> "${MPIEXEC_EXECUTABLE}"
+          ${regression}/decks ${CMAKE_CURRENT_BINARY_DIR}/bad_launches)
+add_test(NAME mpi_v50_series_and_resume
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_v50
+          10 120 --series --mpiexec ${PDIMPACT_MPIEXEC_2})
+add_test(NAME mpi_checkpoint_2_ranks_restart_1
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_restart
+          --mpiexec ${PDIMPACT_MPIEXEC_2})

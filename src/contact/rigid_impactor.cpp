@@ -1,7 +1,10 @@
 #include "pdimpact/contact/rigid_impactor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact {
 
@@ -97,52 +100,74 @@ RigidImpactor read_impactor(const input::Section& s, double default_stiffness) {
 }
 
 void apply_contact(RigidImpactor& imp, const VectorField& y, const VectorField& v,
-                   const ScalarField& volume, const VectorField& force, int count) {
-  // Fixed blocks of nodes, each summed in order; the few block sums are added on the host in
-  // order: the total does not depend on how threads share the blocks.
-  constexpr int kBlock = 4096;
-  const int blocks = (count + kBlock - 1) / kBlock;
-  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> partial("pdimpact::contact_partial",
-                                                                   blocks);
+                   const ScalarField& volume, const VectorField& force, int count,
+                   const IndexField& global_id) {
+  // Each contact's force and energy, kept per node so that the total can be summed in global
+  // node order below, whatever the threads and ranks.
+  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> contact("pdimpact::contact", count);
   const ImpactorShape shape = imp.shape;
   const double c[3] = {imp.position[0], imp.position[1], imp.position[2]};
   const double a[3] = {imp.axis[0], imp.axis[1], imp.axis[2]};
   const double w[3] = {imp.velocity[0], imp.velocity[1], imp.velocity[2]};
   const double k = imp.contact_stiffness, mu = imp.friction;
-  Kokkos::parallel_for(
-      "pdimpact::impactor_contact", Kokkos::RangePolicy<ExecSpace>(0, blocks),
-      KOKKOS_LAMBDA(int block) {
-        double sum[4] = {0, 0, 0, 0};
-        const int end = (block + 1) * kBlock < count ? (block + 1) * kBlock : count;
-        for (int i = block * kBlock; i < end; ++i) {
-          const double p[3] = {y(i, 0) - c[0], y(i, 1) - c[1], y(i, 2) - c[2]};
-          double n[3];
-          const double depth = shape.penetration(p, a, n);
-          if (depth <= 0) continue;
-          double f[3] = {k * depth * n[0], k * depth * n[1], k * depth * n[2]};
-          if (mu > 0) {
-            // Coulomb friction against the sliding velocity, regularised near zero slip.
-            double slip[3] = {v(i, 0) - w[0], v(i, 1) - w[1], v(i, 2) - w[2]};
-            const double vn = slip[0] * n[0] + slip[1] * n[1] + slip[2] * n[2];
-            for (int d = 0; d < 3; ++d) slip[d] -= vn * n[d];
-            const double speed = sqrt_(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-            const double scale = mu * k * depth / (speed + 1e-3);
-            for (int d = 0; d < 3; ++d) f[d] -= scale * slip[d];
-          }
-          for (int d = 0; d < 3; ++d) {
-            force(i, d) += f[d] / volume(i);
-            sum[d] -= f[d];
-          }
-          sum[3] += 0.5 * k * depth * depth;
+  int touching = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::impactor_contact", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i, int& touched) {
+        const double p[3] = {y(i, 0) - c[0], y(i, 1) - c[1], y(i, 2) - c[2]};
+        double n[3];
+        const double depth = shape.penetration(p, a, n);
+        if (depth <= 0) return;
+        double f[3] = {k * depth * n[0], k * depth * n[1], k * depth * n[2]};
+        if (mu > 0) {
+          // Coulomb friction against the sliding velocity, regularised near zero slip.
+          double slip[3] = {v(i, 0) - w[0], v(i, 1) - w[1], v(i, 2) - w[2]};
+          const double vn = slip[0] * n[0] + slip[1] * n[1] + slip[2] * n[2];
+          for (int d = 0; d < 3; ++d) slip[d] -= vn * n[d];
+          const double speed = sqrt_(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+          const double scale = mu * k * depth / (speed + 1e-3);
+          for (int d = 0; d < 3; ++d) f[d] -= scale * slip[d];
         }
-        for (int q = 0; q < 4; ++q) partial(block, q) = sum[q];
-      });
-  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), partial);
+        for (int d = 0; d < 3; ++d) {
+          force(i, d) += f[d] / volume(i);
+          contact(i, d) = f[d];
+        }
+        contact(i, 3) = 0.5 * k * depth * depth;
+        ++touched;
+      },
+      touching);
+  // The contacts of all ranks as (global id, force, energy), summed in blocks of global ids,
+  // each block in order and the block sums in order.
+  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), contact);
+  auto id = Kokkos::create_mirror_view_and_copy(HostSpace(), global_id);
+  std::vector<double> mine;
+  mine.reserve(5 * touching);
+  for (int i = 0; i < count && touching > 0; ++i) {
+    if (!(host(i, 3) > 0) && host(i, 0) == 0 && host(i, 1) == 0 && host(i, 2) == 0) continue;
+    mine.push_back(id(i));
+    for (int q = 0; q < 4; ++q) mine.push_back(host(i, q));
+  }
+  std::vector<double> all = comm::size() > 1 ? comm::all_gather(mine) : mine;
+  const std::size_t contacts = all.size() / 5;
+  std::vector<std::size_t> order(contacts);
+  for (std::size_t q = 0; q < contacts; ++q) order[q] = q;
+  std::sort(order.begin(), order.end(), [&](auto p, auto q) { return all[5 * p] < all[5 * q]; });
+  constexpr long long kBlock = 4096;
   imp.force = {0, 0, 0};
   imp.contact_energy = 0;
-  for (int b = 0; b < blocks; ++b) {
-    for (int d = 0; d < 3; ++d) imp.force[d] += host(b, d);
-    imp.contact_energy += host(b, 3);
+  double block_sum[4] = {0, 0, 0, 0};
+  for (std::size_t q = 0; q < contacts; ++q) {
+    const double* e = &all[5 * order[q]];
+    for (int d = 0; d < 3; ++d) block_sum[d] -= e[1 + d];
+    block_sum[3] += e[4];
+    const bool block_ends =
+        q + 1 == contacts || static_cast<long long>(all[5 * order[q + 1]]) / kBlock !=
+                                 static_cast<long long>(e[0]) / kBlock;
+    if (block_ends) {
+      for (int d = 0; d < 3; ++d) imp.force[d] += block_sum[d];
+      imp.contact_energy += block_sum[3];
+      for (double& b : block_sum) b = 0;
+    }
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "pdimpact/parallel/comm.hpp"
+
 namespace pdimpact {
 
 std::string to_string(Outcome o) {
@@ -37,7 +39,7 @@ ShotTracker::ShotTracker(const RigidImpactor& imp, const VectorField& x, double 
         m = t > m ? t : m;
       },
       Kokkos::Max<double>(far));
-  far_face_ = far + clearance;
+  far_face_ = comm::max(far) + clearance;
   rear_offset_ =
       imp.shape.type == ImpactorShape::Type::Sphere ? imp.shape.radius : imp.shape.length;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <ostream>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/output/atomic_file.hpp"
+#include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact {
 
@@ -56,7 +58,7 @@ void write_table(const BallisticLimit& r, const std::string& path) {
       << s.residual_velocity << "," << to_string(s.outcome) << "," << s.absorbed_energy << ","
       << s.peak_force << "," << s.wall_seconds << "," << s.directory << "\n";
   }
-  output::write_text_atomically(path, t.str());
+  if (comm::root()) output::write_text_atomically(path, t.str());
 }
 
 void update_bracket(BallisticLimit& r) {
@@ -112,10 +114,16 @@ void fit_lambert_jonas(BallisticLimit& r) {
   }
 }
 
-/// The shots of an earlier series' shots.csv (empty when there is none).
+/// The shots of an earlier series' shots.csv (empty when there is none), read on rank 0 and
+/// shared with the others (collective).
 std::vector<Shot> read_table(const std::string& path) {
   std::vector<Shot> shots;
-  std::ifstream in(path);
+  std::string text;
+  if (comm::root()) {
+    std::ifstream file(path);
+    text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  }
+  std::istringstream in(comm::broadcast(text, 0));
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
@@ -151,7 +159,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
   if (!(speed0 > 0))
     root.sublist("Impactor").fail("Velocity", "must be non-zero: it sets the direction");
 
-  output::make_directory(directory);
+  if (comm::root()) output::make_directory(directory);
   const std::vector<Shot> earlier =
       resume ? read_table(directory + "/shots.csv") : std::vector<Shot>();
   BallisticLimit r;
@@ -222,7 +230,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
     << "lambert_jonas_a: " << r.fit_a << "\n"
     << "lambert_jonas_p: " << r.fit_p << "\n"
     << "lambert_jonas_vbl_m_s: " << r.fit_vbl << "\n";
-  output::write_text_atomically(directory + "/v50.txt", t.str());
+  if (comm::root()) output::write_text_atomically(directory + "/v50.txt", t.str());
   log << "V50 = " << r.v50 << " m/s (" << r.v50 / kFoot << " ft/s), bracket [" << r.highest_stopped
       << ", " << r.lowest_perforated << "] m/s; table in " << directory << "/shots.csv"
       << std::endl;

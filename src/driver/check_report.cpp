@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact {
 namespace {
@@ -53,31 +54,36 @@ void print_lamina_calibration(std::ostream& os, const LaminaModel& model) {
 
 void Simulation::print_check(std::ostream& os) const {
   using units::format;
-  const int n = nodes_.count;
+  // Over all ranks (collective); memory is this rank's.
+  const int n = global_nodes_;
   const auto offsets = bonds_.offsets;
   int min_bonds = 0, max_bonds = 0;
   Kokkos::parallel_reduce(
-      "pdimpact::min_family", NodeRange(0, n),
+      "pdimpact::min_family", NodeRange(0, nodes_.owned),
       KOKKOS_LAMBDA(int i, int& m) {
         const int c = static_cast<int>(offsets(i + 1) - offsets(i));
         m = c < m ? c : m;
       },
       Kokkos::Min<int>(min_bonds));
   Kokkos::parallel_reduce(
-      "pdimpact::max_family", NodeRange(0, n),
+      "pdimpact::max_family", NodeRange(0, nodes_.owned),
       KOKKOS_LAMBDA(int i, int& m) {
         const int c = static_cast<int>(offsets(i + 1) - offsets(i));
         m = c > m ? c : m;
       },
       Kokkos::Max<int>(max_bonds));
 
+  min_bonds = comm::min(min_bonds);
+  max_bonds = comm::max(max_bonds);
+  const std::int64_t stored = global_stored_bonds_;
+
   os << std::setprecision(6);
   os << "Derived values\n"
      << "  nodes:                 " << n << "\n"
-     << "  bonds:                 " << bonds_.count() / 2 << " (" << bonds_.count()
+     << "  bonds:                 " << stored / 2 << " (" << stored
      << " stored, each at both ends)\n"
-     << "  family size:           mean " << (n ? static_cast<double>(bonds_.count()) / n : 0)
-     << ", min " << min_bonds << ", max " << max_bonds << "\n"
+     << "  family size:           mean " << (n ? static_cast<double>(stored) / n : 0) << ", min "
+     << min_bonds << ", max " << max_bonds << "\n"
      << "  grid spacing:          " << format(grid_spacing_, units::kLength) << "\n"
      << "  horizon:               " << format(horizon_, units::kLength) << " = "
      << horizon_ / grid_spacing_ << " grid spacings\n";
@@ -151,9 +157,12 @@ void Simulation::print_check(std::ostream& os) const {
      << safety_factor_ << ")\n"
      << "  steps:                 " << total_steps_
      << " to t = " << format(total_steps_ * dt_, units::kTime) << "\n"
+     << "  MPI ranks:             " << comm::size() << " (rank 0 owns " << nodes_.owned
+     << " nodes and holds " << partition_.ghosts() << " ghost copies)\n"
      << "  memory:                " << std::setprecision(4)
-     << (node_bytes() + bond_bytes()) / 1048576.0 << " MiB (" << node_bytes() / std::max(n, 1)
-     << " B per node, " << (bonds_.count() ? bond_bytes() / static_cast<double>(bonds_.count()) : 0)
+     << (node_bytes() + bond_bytes()) / 1048576.0 << " MiB on rank 0 ("
+     << node_bytes() / std::max(nodes_.count, 1) << " B per node, "
+     << (bonds_.count() ? bond_bytes() / static_cast<double>(bonds_.count()) : 0)
      << " B per stored bond)\n"
      << "  output directory:      " << output_.directory << "\n";
 }

@@ -11,28 +11,25 @@
 #include "pdimpact/output/atomic_file.hpp"
 #include "pdimpact/output/field_writer.hpp"
 #include "pdimpact/output/history_writer.hpp"
+#include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/gather.hpp"
 #include "pdimpact/solver/lamina_damage.hpp"
 
 namespace pdimpact {
-namespace {
-
-std::vector<double> to_host(const VectorField& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
-  return std::vector<double>(h.data(), h.data() + h.span());
-}
-std::vector<double> to_host(const ScalarField& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
-  return std::vector<double>(h.data(), h.data() + h.span());
-}
-
-}  // namespace
 
 RunSummary Simulation::run(std::ostream& log) {
+  // Every rank runs the loop and writes its block of each snapshot (parallel HDF5, global node
+  // order); rank 0 writes the index, histories and summary.
+  const bool writer = comm::root();
   const std::string dir = output_.directory;
-  output::remove_previous_output(dir);
-  output::FieldWriter fields(dir, nodes_.x, nodes_.volume, nodes_.material, nodes_.region);
-  output::HistoryWriter history(dir + "/history.csv", history_columns());
-  const int n = nodes_.count;
+  const int global = global_nodes_;
+  auto block = [&](const auto& field) { return collect_nodes(field, partition_, global, false); };
+  if (writer) output::remove_previous_output(dir);
+  output::FieldWriter fields(dir, global, block(nodes_.x), block(nodes_.volume),
+                             block(nodes_.material), block(nodes_.region));
+  std::optional<output::HistoryWriter> history;
+  if (writer) history.emplace(dir + "/history.csv", history_columns());
+  const int n = nodes_.owned;
   ScalarField damage("pdimpact::damage", n);
   const FamilyDamage family_damage{ScalarField("pdimpact::fiber_damage", lamina_ ? n : 0),
                                    ScalarField("pdimpact::matrix_damage", lamina_ ? n : 0),
@@ -42,28 +39,37 @@ RunSummary Simulation::run(std::ostream& log) {
     timers_.time("output", [&] {
       std::vector<output::FieldData> data;
       for (const auto& name : output_.fields) {
-        if (name == "displacement") data.push_back({name, 3, to_host(u_)});
-        if (name == "velocity") data.push_back({name, 3, to_host(v_)});
-        if (name == "force") data.push_back({name, 3, to_host(f_)});
+        if (name == "displacement") data.push_back({name, 3, block(u_)});
+        if (name == "velocity") data.push_back({name, 3, block(v_)});
+        if (name == "force") data.push_back({name, 3, block(f_)});
         if (name == "damage") {
-          compute_damage(bond_data(), damage, nodes_.count);
-          data.push_back({name, 1, to_host(damage)});
+          compute_damage(bond_data(), damage, n);
+          data.push_back({name, 1, block(damage)});
           if (lamina_) {
-            compute_lamina_damage(*lamina_, family_damage, nodes_.count);
-            data.push_back({"fiber_damage", 1, to_host(family_damage.fiber)});
-            data.push_back({"matrix_damage", 1, to_host(family_damage.matrix)});
-            data.push_back({"delamination", 1, to_host(family_damage.delamination)});
+            compute_lamina_damage(*lamina_, family_damage, n);
+            data.push_back({"fiber_damage", 1, block(family_damage.fiber)});
+            data.push_back({"matrix_damage", 1, block(family_damage.matrix)});
+            data.push_back({"delamination", 1, block(family_damage.delamination)});
           }
         }
       }
       fields.write(step_, time_, data);
     });
   };
-  auto record = [&] { timers_.time("output", [&] { history.row(history_row()); }); };
+  auto record = [&] {
+    timers_.time("output", [&] {
+      const std::vector<double> row = history_row();  // collective
+      if (writer) history->row(row);
+    });
+  };
 
-  log << "pdimpact run " << file_ << ": " << nodes_.count << " nodes, " << bonds_.count() / 2
+  log << "pdimpact run " << file_ << ": " << global << " nodes, " << global_stored_bonds_ / 2
       << " bonds, " << total_steps_ << " steps of " << units::format(dt_, units::kTime)
-      << "; output in " << dir << "/" << std::endl;
+      << "; output in " << dir << "/";
+  if (comm::size() > 1) {
+    log << " (" << comm::size() << " MPI ranks x " << ExecSpace().concurrency() << " threads)";
+  }
+  log << std::endl;
   timers_.reset();
   Progress progress(log, total_steps_, output_.progress_interval);
   // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
@@ -93,6 +99,7 @@ RunSummary Simulation::run(std::ostream& log) {
     const bool last = step_ == total_steps_;
     if (step_ % output_.history_interval == 0 || last) record();
     if (output_.checkpoint_interval > 0 && step_ % output_.checkpoint_interval == 0 && !last) {
+      // collective: every rank sends its part
       timers_.time("output", [&] { write_checkpoint(dir + "/checkpoint.h5"); });
     }
     if (output_.snapshots > 0 && snapshots_due < output_.snapshots &&
@@ -104,7 +111,9 @@ RunSummary Simulation::run(std::ostream& log) {
     }
     progress.update(step_, time_, last);
   }
-  history.finish();
+  if (writer) history->finish();
+  const std::int64_t halo_doubles = comm::sum(partition_.halo.doubles_sent());
+  const std::int64_t ghosts = comm::sum(static_cast<std::int64_t>(partition_.ghosts()));
 
   RunSummary s;
   s.steps = step_;
@@ -120,25 +129,31 @@ RunSummary Simulation::run(std::ostream& log) {
     s.absorbed_energy = initial_impactor_energy_ - impactor_->kinetic_energy();
     s.peak_force = shot_->peak_force();
   }
-  compute_damage(bond_data(), damage, nodes_.count);
+  compute_damage(bond_data(), damage, n);
   Kokkos::parallel_reduce(
-      "pdimpact::max_damage", NodeRange(0, nodes_.count),
+      "pdimpact::max_damage", NodeRange(0, n),
       KOKKOS_LAMBDA(int i, double& m) { m = damage(i) > m ? damage(i) : m; },
       Kokkos::Max<double>(s.max_damage));
+  s.max_damage = comm::max(s.max_damage);
+  const double wall = comm::max(s.wall_seconds);  // the slowest rank's
+  s.wall_seconds = wall;
 
   std::ostringstream text;
   text << std::setprecision(10);
   text << "deck: " << file_ << "\n"
        << "title: " << title_ << "\n"
-       << "nodes: " << nodes_.count << "\n"
-       << "bonds: " << bonds_.count() / 2 << "\n"
+       << "nodes: " << global << "\n"
+       << "bonds: " << global_stored_bonds_ / 2 << "\n"
+       << "ranks: " << comm::size() << "\n"
        << "threads: " << ExecSpace().concurrency() << "\n"
        << "time_step_s: " << dt_ << "\n"
        << "steps: " << s.steps << "\n"
        << "end_time_s: " << s.time << "\n"
        << "wall_time_s: " << s.wall_seconds << "\n"
        << "node_steps_per_second: "
-       << (s.wall_seconds > 0 ? nodes_.count * s.steps / s.wall_seconds : 0) << "\n"
+       << (s.wall_seconds > 0 ? static_cast<double>(global) * s.steps / s.wall_seconds : 0) << "\n"
+       << "ghost_nodes: " << ghosts << "\n"
+       << "halo_doubles_per_step: " << (s.steps > 0 ? halo_doubles / s.steps : 0) << "\n"
        << "kinetic_energy_J: " << s.kinetic_energy << "\n"
        << "strain_energy_J: " << s.strain_energy << "\n"
        << "broken_bonds: " << s.broken_bonds << "\n"
@@ -170,12 +185,12 @@ RunSummary Simulation::run(std::ostream& log) {
          << "delamination_extent_y_m: " << d.delamination_extent[1] << "\n";
   }
   if (short_range_) text << "short_range_rebuilds: " << short_range_->rebuilds() << "\n";
-  for (const auto& [phase, seconds] : timers_.seconds()) {
+  for (const auto& [phase, seconds] : timers_.seconds()) {  // rank 0's
     std::string key = phase;
     std::replace(key.begin(), key.end(), ' ', '_');
     text << "phase_" << key << "_s: " << seconds << "\n";
   }
-  output::write_text_atomically(dir + "/summary.txt", text.str());
+  if (writer) output::write_text_atomically(dir + "/summary.txt", text.str());
   log << "done: " << s.steps << " steps in " << std::setprecision(3) << s.wall_seconds
       << " s wall; broken bonds " << s.broken_bonds << "; summary in " << dir << "/summary.txt"
       << std::endl;

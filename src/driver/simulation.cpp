@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/local_model.hpp"
 #include "pdimpact/solver/integrator.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
@@ -104,6 +106,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
       disable_failure(*lamina_, node_sets_[conditions_.back().node_set].nodes, nodes_.count);
     }
   }
+  distribute();
 
   const input::Section out = root.sublist("Output");
   output_.directory = out.text("Directory");
@@ -145,7 +148,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
     }
     Kokkos::deep_copy(spacing, host);
     short_range_.emplace(read_short_range(root.sublist("Short-Range Forces")), spacing,
-                         properties_.stiffness, nodes_.volume);
+                         properties_.stiffness, nodes_.volume, nodes_.global_id, nodes_.owned);
     short_range_stiffness = short_range_->stable_step_stiffness();
   }
   bond_stable_dt_ = stable_step(0, 0);
@@ -193,6 +196,39 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   }
 }
 
+void Simulation::distribute() {
+  global_nodes_ = nodes_.count;
+  global_stored_bonds_ = bonds_.count();
+  const int ranks = comm::size();
+  partition_ = make_partition(nodes_.x, bonds_, ranks, comm::rank());
+  // Ghost copies cost an exchange per step each: beyond a few per owned node the ranks would
+  // mostly communicate.
+  constexpr double kMostGhostsPerNode = 2.0;
+  const double ratio =
+      partition_.owned > 0 ? static_cast<double>(partition_.ghosts()) / partition_.owned : 1e300;
+  const double worst = comm::max(ratio);
+  if (worst > kMostGhostsPerNode) {
+    std::ostringstream os;
+    os << "the model's " << global_nodes_ << " nodes on " << ranks << " MPI ranks leave "
+       << (worst > 1e299 ? std::string("a rank without nodes")
+                         : "a rank with " + std::to_string(worst).substr(0, 4) +
+                               " ghost copies per owned node")
+       << " (at most " << kMostGhostsPerNode
+       << " are sensible: beyond that the ranks mostly exchange halos); run with fewer ranks";
+    throw InputError(file_, "", os.str());
+  }
+  if (ranks == 1) return;
+  nodes_ = local_nodes(nodes_, partition_);
+  if (lamina_) {
+    lamina_ = local_lamina_model(*lamina_, partition_);
+    bonds_ = lamina_->bonds;
+  } else {
+    bonds_ = local_bonds(bonds_, partition_);
+  }
+  properties_ = local_properties(properties_, partition_);
+  for (auto& set : node_sets_) set = local_node_set(set, partition_);
+}
+
 BondKernelData Simulation::bond_data() const {
   return BondKernelData{y_,
                         nodes_.volume,
@@ -205,11 +241,16 @@ BondKernelData Simulation::bond_data() const {
 }
 
 void Simulation::compute_forces() {
+  timers_.time("halo exchange", [&] {
+    partition_.halo.exchange(y_);
+    if (lamina_ && lamina_->has_rate) partition_.halo.exchange(v_);
+  });
   timers_.time("bond forces", [&] {
     if (lamina_) {
-      compute_lamina_forces(*lamina_, nodes_.x, y_, v_, nodes_.volume, f_, nodes_.count);
+      compute_lamina_forces(*lamina_, nodes_.x, y_, v_, nodes_.volume, f_, nodes_.owned,
+                            partition_.halo);
     } else {
-      compute_bond_forces(bond_data(), f_, nodes_.count);
+      compute_bond_forces(bond_data(), f_, nodes_.owned);
     }
   });
   timers_.time("boundary conditions", [&] {
@@ -221,8 +262,9 @@ void Simulation::compute_forces() {
   });
   if (short_range_) timers_.time("contact", [&] { short_range_->add_forces(y_, f_); });
   if (impactor_) {
-    timers_.time("contact",
-                 [&] { apply_contact(*impactor_, y_, v_, nodes_.volume, f_, nodes_.count); });
+    timers_.time("contact", [&] {
+      apply_contact(*impactor_, y_, v_, nodes_.volume, f_, nodes_.owned, nodes_.global_id);
+    });
   }
 }
 
@@ -241,7 +283,7 @@ void Simulation::apply_constraints(double time) {
 }
 
 void Simulation::step() {
-  const int n = nodes_.count;
+  const int n = nodes_.owned;
   timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
   kick_impactor(0.5 * dt_);
   apply_constraints(time_ + 0.5 * dt_);
@@ -258,30 +300,44 @@ void Simulation::step() {
 }
 
 double Simulation::kinetic_energy() const {
-  return pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.count);
+  return comm::sum(pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.owned));
+}
+
+std::int64_t Simulation::broken_bonds() const {
+  return comm::sum(broken_bond_copies(bond_data())) / 2;
+}
+
+double Simulation::short_range_energy() const {
+  return short_range_ ? comm::sum(short_range_->energy()) : 0.0;
 }
 
 double Simulation::stable_step(double node_spring, double extra_per_volume) const {
+  const int n = nodes_.owned;
   if (lamina_) {
-    return lamina_stable_time_step(*lamina_, properties_.density, nodes_.volume, nodes_.count,
-                                   node_spring, extra_per_volume);
+    return comm::min(lamina_stable_time_step(*lamina_, properties_.density, nodes_.volume, n,
+                                             node_spring, extra_per_volume));
   }
-  return pdimpact::stable_time_step(bond_data(), properties_.density, nodes_.count, node_spring,
-                                    extra_per_volume);
+  return comm::min(pdimpact::stable_time_step(bond_data(), properties_.density, n, node_spring,
+                                              extra_per_volume));
 }
 
 double Simulation::node_stiffness() const {
-  return lamina_ ? lamina_max_node_stiffness(*lamina_, nodes_.volume, nodes_.count)
-                 : max_node_stiffness(bond_data(), nodes_.count);
+  return comm::max(lamina_ ? lamina_max_node_stiffness(*lamina_, nodes_.volume, nodes_.owned)
+                           : max_node_stiffness(bond_data(), nodes_.owned));
 }
 
 double Simulation::strain_energy() const {
-  if (lamina_) return lamina_strain_energy(*lamina_, nodes_.x, y_, nodes_.volume, nodes_.count);
-  return total_strain_energy(bond_data(), nodes_.count);
+  if (lamina_) {
+    return comm::sum(
+        lamina_strain_energy(*lamina_, nodes_.x, y_, nodes_.volume, nodes_.owned, partition_.halo));
+  }
+  return comm::sum(total_strain_energy(bond_data(), nodes_.owned));
 }
 
 std::array<double, 3> Simulation::linear_momentum() const {
-  return pdimpact::linear_momentum(v_, properties_.density, nodes_.volume, nodes_.count);
+  auto p = pdimpact::linear_momentum(v_, properties_.density, nodes_.volume, nodes_.owned);
+  for (auto& c : p) c = comm::sum(c);
+  return p;
 }
 
 std::size_t Simulation::node_bytes() const {
@@ -366,7 +422,9 @@ std::vector<double> Simulation::history_row() const {
   }
   for (const auto& bc : conditions_) {
     if (!bc.constrains_velocity()) continue;
-    for (double r : reaction_force(node_sets_[bc.node_set], nodes_.volume, f_)) row.push_back(r);
+    for (double r : reaction_force(node_sets_[bc.node_set], nodes_.volume, f_)) {
+      row.push_back(comm::sum(r));
+    }
   }
   return row;
 }

@@ -244,6 +244,7 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   if (total > 0x7fffffffLL) throw InputError(file, "Regions", "more than 2^31 nodes");
   Nodes nodes;
   nodes.count = static_cast<int>(total);
+  nodes.owned = nodes.count;
   nodes.x = VectorField("pdimpact::x", nodes.count);
   nodes.volume = ScalarField("pdimpact::volume", nodes.count);
   nodes.material = IndexField("pdimpact::material", nodes.count);
@@ -318,6 +319,10 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   Kokkos::deep_copy(nodes.layer, layer);
   Kokkos::deep_copy(nodes.fiber_angle, angle);
   Kokkos::deep_copy(nodes.ply, ply);
+  nodes.global_id = IndexField("pdimpact::global_id", nodes.count);
+  const auto id = nodes.global_id;
+  Kokkos::parallel_for(
+      "pdimpact::global_id", NodeRange(0, nodes.count), KOKKOS_LAMBDA(int i) { id(i) = i; });
   return nodes;
 }
 

@@ -6,20 +6,13 @@
 #include <map>
 #include <set>
 
+#include "pdimpact/core/device_array.hpp"
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
 namespace pdimpact {
 
 namespace {
-template <class T>
-Kokkos::View<T*, MemSpace> device(const std::vector<T>& v, const std::string& label) {
-  Kokkos::View<T*, MemSpace> d(label, v.size());
-  auto h = Kokkos::create_mirror_view(d);
-  for (std::size_t k = 0; k < v.size(); ++k) h(k) = v[k];
-  Kokkos::deep_copy(d, h);
-  return d;
-}
 /// The skin-stringer bondlines: each flange node of a hat's innermost layer paired with the
 /// nearest node (in x-y) of a laminate plate's top layer right below it, one pair per flange
 /// node, so one interply bond per dx^2 of bonded area. Returned as (min, max) node pairs.
@@ -73,9 +66,9 @@ NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
     }
   }
   NodeProperties p;
-  p.density = device(density, "pdimpact::density");
-  p.stiffness = device(stiffness, "pdimpact::stiffness");
-  p.critical_stretch = device(stretch, "pdimpact::critical_stretch");
+  p.density = to_device(density, "pdimpact::density");
+  p.stiffness = to_device(stiffness, "pdimpact::stiffness");
+  p.critical_stretch = to_device(stretch, "pdimpact::critical_stretch");
   return p;
 }
 
@@ -230,12 +223,12 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   }
   new_offsets[n] = static_cast<std::int64_t>(new_neighbors.size());
 
-  model.bonds.offsets = device(new_offsets, "pdimpact::lamina_offsets");
-  model.bonds.neighbors = device(new_neighbors, "pdimpact::lamina_neighbors");
-  model.bonds.inv_length = device(new_inv_length, "pdimpact::lamina_inv_length");
+  model.bonds.offsets = to_device(new_offsets, "pdimpact::lamina_offsets");
+  model.bonds.neighbors = to_device(new_neighbors, "pdimpact::lamina_neighbors");
+  model.bonds.inv_length = to_device(new_inv_length, "pdimpact::lamina_inv_length");
   model.bonds.broken = FlagField("pdimpact::lamina_broken", new_neighbors.size());
-  model.family = device(family, "pdimpact::lamina_family");
-  model.interply_begin = device(interply_begin, "pdimpact::lamina_interply_begin");
+  model.family = to_device(family, "pdimpact::lamina_family");
+  model.interply_begin = to_device(interply_begin, "pdimpact::lamina_interply_begin");
   // Surface correction, per family: a node near an edge misses part of its in-layer family;
   // scale its fibre and matrix bonds by (interior moment / own moment) of that family, with
   // sum c |xi| V as the moment and the largest moment in the node's layer as the interior one.
@@ -263,19 +256,19 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
       }
     }
   }
-  model.micromodulus = device(micro, "pdimpact::lamina_micromodulus");
-  model.limit_tension = device(limit_t, "pdimpact::lamina_limit_tension");
-  model.limit_compression = device(limit_c, "pdimpact::lamina_limit_compression");
-  model.dilatation = device(k_node, "pdimpact::lamina_dilatation");
-  model.weighted_volume = device(m_node, "pdimpact::lamina_weighted_volume");
-  model.shear13 = device(s13, "pdimpact::lamina_shear13");
-  model.shear23 = device(s23, "pdimpact::lamina_shear23");
-  model.fiber_cos = device(fc, "pdimpact::fiber_cos");
-  model.fiber_sin = device(fs, "pdimpact::fiber_sin");
+  model.micromodulus = to_device(micro, "pdimpact::lamina_micromodulus");
+  model.limit_tension = to_device(limit_t, "pdimpact::lamina_limit_tension");
+  model.limit_compression = to_device(limit_c, "pdimpact::lamina_limit_compression");
+  model.dilatation = to_device(k_node, "pdimpact::lamina_dilatation");
+  model.weighted_volume = to_device(m_node, "pdimpact::lamina_weighted_volume");
+  model.shear13 = to_device(s13, "pdimpact::lamina_shear13");
+  model.shear23 = to_device(s23, "pdimpact::lamina_shear23");
+  model.fiber_cos = to_device(fc, "pdimpact::fiber_cos");
+  model.fiber_sin = to_device(fs, "pdimpact::fiber_sin");
   model.ply = nodes.ply;
   model.bondline_bonds = static_cast<std::int64_t>(bondline.size());
-  model.softening = device(eps0, "pdimpact::lamina_softening");
-  model.rate_time = device(tau, "pdimpact::lamina_rate_time");
+  model.softening = to_device(eps0, "pdimpact::lamina_softening");
+  model.rate_time = to_device(tau, "pdimpact::lamina_rate_time");
   model.theta = ScalarField("pdimpact::lamina_theta", n);
   model.dilatation_term = ScalarField("pdimpact::lamina_dilatation_term", n);
   model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
@@ -286,7 +279,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
   std::vector<std::int64_t> slot(n + 1, 0);
   for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
-  model.interply_slot = device(slot, "pdimpact::lamina_interply_slot");
+  model.interply_slot = to_device(slot, "pdimpact::lamina_interply_slot");
   // Pair ids: numbered from the lower node; the upper node's copy finds its partner bond.
   std::vector<int> pair(slot[n], -1);
   int pairs = 0;
@@ -305,11 +298,13 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
       }
     }
   }
-  model.interply_pair = device(pair, "pdimpact::lamina_interply_pair");
+  model.interply_pair = to_device(pair, "pdimpact::lamina_interply_pair");
   model.interply_reference = PlaneField("pdimpact::lamina_interply_reference", pairs);
   model.pair_result = Kokkos::View<double* [9], Kokkos::LayoutRight, MemSpace>(
       "pdimpact::lamina_pair_result", pairs);
   model.pair_broken = FlagField("pdimpact::lamina_pair_broken", pairs);
+  model.owned = n;
+  model.global_id = nodes.global_id;
   set_interply_reference(model, nodes.x, nodes.volume, n);
   return model;
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact::output {
 
@@ -23,6 +24,15 @@ void write_atomically(const std::string& path,
     std::remove(temporary.c_str());
     throw RunError("cannot write " + path + ": " + ec.message());
   }
+}
+
+void write_atomically_together(const std::string& path,
+                               const std::function<void(const std::string&)>& write) {
+  if (comm::root()) {
+    write_atomically(path, write);
+    return;
+  }
+  write(path + ".partial");
 }
 
 void write_text_atomically(const std::string& path, const std::string& text) {

@@ -6,24 +6,30 @@
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/output/atomic_file.hpp"
 #include "pdimpact/output/hdf5_file.hpp"
+#include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/gather.hpp"
 
 namespace pdimpact::output {
 
-FieldWriter::FieldWriter(std::string directory, const VectorField& x, const ScalarField& volume,
-                         const IndexField& material, const IndexField& region)
-    : directory_(std::move(directory)), node_count_(static_cast<int>(x.extent(0))) {
-  make_directory(directory_);
-  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
-  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), volume);
-  auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), material);
-  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), region);
-  write_atomically(directory_ + "/mesh.h5", [&](const std::string& path) {
-    H5File file(path, H5File::Mode::Create);
+FieldWriter::FieldWriter(std::string directory, int node_count,
+                         const std::vector<double>& coordinates, const std::vector<double>& volume,
+                         const std::vector<double>& material, const std::vector<double>& region)
+    : directory_(std::move(directory)), node_count_(node_count) {
+  const RowBlock block = even_block(node_count, comm::rank(), comm::size());
+  first_row_ = block.first;
+  rows_ = block.count;
+  if (comm::root()) make_directory(directory_);
+  comm::max(0);  // the directory exists before any rank opens a file in it
+  const std::vector<int> material_ids(material.begin(), material.end()),
+      region_ids(region.begin(), region.end());
+  write_atomically_together(directory_ + "/mesh.h5", [&](const std::string& path) {
+    H5File file(path, H5File::Mode::Create, true);
     const hsize_t n = node_count_;
-    file.dataset("coordinates", H5T_NATIVE_DOUBLE, hx.data(), n, 3);
-    file.dataset("volume", H5T_NATIVE_DOUBLE, hv.data(), n, 1);
-    file.dataset("material", H5T_NATIVE_INT, hm.data(), n, 1);
-    file.dataset("region", H5T_NATIVE_INT, hr.data(), n, 1);
+    file.dataset_rows("coordinates", H5T_NATIVE_DOUBLE, coordinates.data(), n, 3, first_row_,
+                      rows_);
+    file.dataset_rows("volume", H5T_NATIVE_DOUBLE, volume.data(), n, 1, first_row_, rows_);
+    file.dataset_rows("material", H5T_NATIVE_INT, material_ids.data(), n, 1, first_row_, rows_);
+    file.dataset_rows("region", H5T_NATIVE_INT, region_ids.data(), n, 1, first_row_, rows_);
     file.close();
   });
 }
@@ -33,21 +39,22 @@ void FieldWriter::write(long step, double time, const std::vector<FieldData>& fi
   std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
   const std::string path = directory_ + "/" + name;
   Entry entry{step, time, name, {}};
-  write_atomically(path, [&](const std::string& temporary) {
-    H5File file(temporary, H5File::Mode::Create);
+  write_atomically_together(path, [&](const std::string& temporary) {
+    H5File file(temporary, H5File::Mode::Create, true);
     file.attribute("time", time);
     file.attribute("step", static_cast<double>(step));
     for (const auto& f : fields) {
-      if (f.values.size() != static_cast<std::size_t>(node_count_) * f.components) {
+      if (f.values.size() != static_cast<std::size_t>(rows_) * f.components) {
         throw RunError("field " + f.name + " has the wrong size");
       }
-      file.dataset(f.name, H5T_NATIVE_DOUBLE, f.values.data(), node_count_, f.components);
+      file.dataset_rows(f.name, H5T_NATIVE_DOUBLE, f.values.data(), node_count_, f.components,
+                        first_row_, rows_);
       entry.fields.emplace_back(f.name, f.components);
     }
     file.close();
   });
   snapshots_.push_back(entry);
-  write_xdmf();
+  if (comm::root()) write_xdmf();
 }
 
 void FieldWriter::write_xdmf() const {

@@ -1,13 +1,27 @@
 #include "pdimpact/output/hdf5_file.hpp"
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact::output {
 
-H5File::H5File(const std::string& path, Mode mode) : path_(path) {
+H5File::H5File(const std::string& path, Mode mode, bool shared)
+    : path_(path), parallel_(shared && comm::size() > 1) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, once
-  id_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
-                             : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t access = H5P_DEFAULT;
+  if (parallel_) {
+#ifdef H5_HAVE_PARALLEL
+    access = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_mpio(access, MPI_COMM_WORLD, MPI_INFO_NULL);
+#else
+    throw RunError("cannot write " + path +
+                   " from several MPI ranks: this build's HDF5 is serial (build against "
+                   "parallel HDF5, e.g. Debian's libhdf5-openmpi-dev)");
+#endif
+  }
+  id_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access)
+                             : H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+  if (access != H5P_DEFAULT) H5Pclose(access);
   if (id_ < 0) {
     throw RunError(std::string(mode == Mode::Create ? "cannot create" : "cannot open") +
                    " HDF5 file " + path);
@@ -27,6 +41,36 @@ void H5File::dataset(const std::string& name, hid_t type, const void* data, hsiz
   const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   if (set >= 0) H5Dclose(set);
   H5Sclose(space);
+  if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
+}
+
+void H5File::dataset_rows(const std::string& name, hid_t type, const void* data, hsize_t rows,
+                          hsize_t cols, hsize_t first, hsize_t count) {
+  const hsize_t dims[2] = {rows, cols}, start[2] = {first, 0}, block[2] = {count, cols};
+  const int rank = cols > 1 ? 2 : 1;
+  const hid_t file_space = H5Screate_simple(rank, dims, nullptr);
+  const hid_t memory_space = H5Screate_simple(rank, block, nullptr);
+  if (count > 0) {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, block, nullptr);
+  } else {
+    H5Sselect_none(file_space);
+    H5Sselect_none(memory_space);
+  }
+  hid_t transfer = H5P_DEFAULT;
+#ifdef H5_HAVE_PARALLEL
+  if (parallel_) {
+    transfer = H5Pcreate(H5P_DATASET_XFER);
+    H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
+  }
+#endif
+  const hid_t set =
+      H5Dcreate2(id_, name.c_str(), type, file_space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status =
+      set < 0 ? -1 : H5Dwrite(set, type, memory_space, file_space, transfer, data);
+  if (set >= 0) H5Dclose(set);
+  if (transfer != H5P_DEFAULT) H5Pclose(transfer);
+  H5Sclose(memory_space);
+  H5Sclose(file_space);
   if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
 }
 

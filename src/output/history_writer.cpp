@@ -9,7 +9,7 @@ namespace pdimpact::output {
 HistoryWriter::HistoryWriter(const std::string& path, const std::vector<std::string>& columns)
     : path_(path), columns_(columns.size()), out_(path + ".partial", std::ios::trunc) {
   if (!out_) throw RunError("cannot write " + path + ".partial");
-  out_.precision(12);
+  out_.precision(17);  // round trip: comparisons see the values, not their printing
   for (std::size_t c = 0; c < columns.size(); ++c) out_ << (c ? "," : "") << columns[c];
   out_ << '\n';
 }

@@ -5,6 +5,9 @@
 #include <limits>
 #include <set>
 #include <utility>
+#include <vector>
+
+#include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact {
 
@@ -71,9 +74,23 @@ LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const Vect
           {std::llround(xh(i, 0) / in_plane_spacing), std::llround(xh(i, 1) / in_plane_spacing)});
     }
   }
-  s.fiber_bonds = stored[kFiberBond] / 2;
-  s.matrix_bonds = stored[kMatrixBond] / 2;
-  s.interply_bonds = stored[kInterplyBond] / 2;
+  // Over all ranks: bond copies summed, bounds combined, columns merged.
+  s.fiber_bonds = comm::sum(stored[kFiberBond]) / 2;
+  s.matrix_bonds = comm::sum(stored[kMatrixBond]) / 2;
+  s.interply_bonds = comm::sum(stored[kInterplyBond]) / 2;
+  for (Bounds* b : {&damaged, &delaminated}) {
+    for (int a = 0; a < 2; ++a) {
+      b->low[a] = comm::min(b->low[a]);
+      b->high[a] = comm::max(b->high[a]);
+    }
+  }
+  std::vector<std::int64_t> mine;
+  for (const auto& [cx, cy] : columns) {
+    mine.push_back(cx);
+    mine.push_back(cy);
+  }
+  const std::vector<std::int64_t> all = comm::all_gather(mine);
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) columns.insert({all[k], all[k + 1]});
   const double cell = in_plane_spacing * in_plane_spacing;
   s.delaminated_area = static_cast<double>(s.interply_bonds) * cell;
   s.projected_delaminated_area = static_cast<double>(columns.size()) * cell;

@@ -19,6 +19,12 @@ struct LaminaView {
   KOKKOS_INLINE_FUNCTION bool interply(std::int64_t b) const {
     return m.family(b) == kInterplyBond;
   }
+  /// Pairs are oriented by global id, so that every rank computes a pair the same way.
+  KOKKOS_INLINE_FUNCTION bool lower(int i, int j) const { return m.global_id(i) < m.global_id(j); }
+  /// The pair of node i's interply bond b.
+  KOKKOS_INLINE_FUNCTION int pair_of(int i, std::int64_t b) const {
+    return m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
+  }
 
   /// Pass 1 for node i: theta_i, the dilatation's force scale 2 k_i (theta_i + tau_i
   /// theta-dot_i) / m_i (the rate term acts on the dilatation too, so that the viscous stress
@@ -106,12 +112,11 @@ struct LaminaView {
   /// shear micromoduli (in-plane block). Where layers curve, R0^T xi is not quite along n: the
   /// energy depends on R^T Y through its u and w components only, which keeps the frame
   /// adjoints' dE/dn = 0.
-  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, std::int64_t b,
+  KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, int pair,
                                                   const layer_frame::PairFrame& p,
                                                   const double yy[3], double il, double gamma[3],
                                                   double tau[3]) const {
-    const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
-    const double sign = j > i ? 1.0 : -1.0;  // the reference is stored from the lower node
+    const double sign = lower(i, j) ? 1.0 : -1.0;  // the reference is stored from the lower node
     gamma[0] = (layer_frame::dot3(p.u, yy) - sign * m.interply_reference(pair, 0)) * il;
     gamma[1] = (layer_frame::dot3(p.w, yy) - sign * m.interply_reference(pair, 1)) * il;
     gamma[2] = 0;
@@ -153,52 +158,63 @@ struct LaminaView {
     return s;
   }
 
-  /// Pass 2a for node i, its interply pairs with j > i (each pair is computed once): normal
-  /// c_n eps and the shear in the pair frame, with failure by (eps / eps_Ic)^2 + gamma . S gamma
-  /// / w_IIc >= 1 (see lamina_model.cpp). Stores the pair's force per V_i V_j, g (force density
-  /// on i: g V_j; on j: -g V_i), and dE/d(t_i + t_j), dE/d(n_i + n_j): the shear energy E_p =
-  /// gamma . S gamma |xi| V_i V_j / 2 has dE/dR = V_i V_j Y (x) tau, the same from both ends.
+  /// Pass 2a for node i: each of its interply pairs this rank computes (the ones with j higher,
+  /// and those with a ghost j, which another rank owns), oriented from the lower global id.
   template <bool with_rate>
   KOKKOS_INLINE_FUNCTION void interply_pairs(int i) const {
-    const double vi = volume(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
       const int j = m.bonds.neighbors(b);
-      if (j < i || m.bonds.broken(b)) continue;
-      const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
-      double yy[3];
-      for (int d = 0; d < 3; ++d) yy[d] = y(j, d) - y(i, d);
-      const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
-      double* out = &m.pair_result(pair, 0);
-      for (int k = 0; k < 9; ++k) out[k] = 0;
-      if (!(r > 0)) continue;
-      const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
-      double axial = m.micromodulus(b) * eps;
-      if (with_rate) {
-        const double rate = ((v(j, 0) - v(i, 0)) * yy[0] + (v(j, 1) - v(i, 1)) * yy[1] +
-                             (v(j, 2) - v(i, 2)) * yy[2]) *
-                            inv_r * il;
-        axial += 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * rate;
+      if (m.bonds.broken(b)) continue;
+      const bool from_i = lower(i, j);
+      if (!from_i && j < m.owned) continue;  // j computes it
+      if (from_i) {
+        pair<with_rate>(i, j, b, pair_of(i, b));
+      } else {
+        pair<with_rate>(j, i, b, pair_of(i, b));
       }
-      const layer_frame::PairFrame p = pair_frame(i, j);
-      double gamma[3], tau[3];
-      interply_shear(i, j, b, p, yy, il, gamma, tau);
-      // Limits are infinite where failure is off (No Failure): the ratios are then 0.
-      const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
-      const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
-      if (open * open + slide >= 1.0) {
-        m.bonds.broken(b) = 1;
-        m.pair_broken(pair) = 1;
-        continue;
-      }
-      const double vj = volume(j), scale = axial * inv_r;
-      double gu[3], gw[3];
-      for (int d = 0; d < 3; ++d) {
-        out[d] = p.u[d] * tau[0] + p.w[d] * tau[1] + scale * yy[d];
-        gu[d] = vi * vj * tau[0] * yy[d];
-        gw[d] = vi * vj * tau[1] * yy[d];
-      }
-      layer_frame::pair_frame_adjoint(p, gu, gw, out + 3, out + 6);
     }
+  }
+
+  /// One interply pair lo -> hi (global ids lo < hi; b one copy of its bond): normal c_n eps
+  /// and the shear in the pair frame, with failure by (eps / eps_Ic)^2 + gamma . S gamma / w_IIc
+  /// >= 1 (see lamina_model.cpp). Stores the pair's force per V_lo V_hi, g (force density on lo:
+  /// g V_hi; on hi: -g V_lo), and dE/d(t_lo + t_hi), dE/d(n_lo + n_hi): the shear energy E_p =
+  /// gamma . S gamma |xi| V_lo V_hi / 2 has dE/dR = V_lo V_hi Y (x) tau, the same from both ends.
+  template <bool with_rate>
+  KOKKOS_INLINE_FUNCTION void pair(int lo, int hi, std::int64_t b, int pair) const {
+    double yy[3];
+    for (int d = 0; d < 3; ++d) yy[d] = y(hi, d) - y(lo, d);
+    const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
+    double* out = &m.pair_result(pair, 0);
+    for (int k = 0; k < 9; ++k) out[k] = 0;
+    if (!(r > 0)) return;
+    const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
+    double axial = m.micromodulus(b) * eps;
+    if (with_rate) {
+      const double rate = ((v(hi, 0) - v(lo, 0)) * yy[0] + (v(hi, 1) - v(lo, 1)) * yy[1] +
+                           (v(hi, 2) - v(lo, 2)) * yy[2]) *
+                          inv_r * il;
+      axial += 0.5 * (m.rate_time(lo) + m.rate_time(hi)) * m.micromodulus(b) * rate;
+    }
+    const layer_frame::PairFrame p = pair_frame(lo, hi);
+    double gamma[3], tau[3];
+    interply_shear(lo, hi, pair, p, yy, il, gamma, tau);
+    // Limits are infinite where failure is off (No Failure): the ratios are then 0.
+    const double open = eps > 0 ? eps / m.limit_tension(b) : 0.0;
+    const double slide = (gamma[0] * tau[0] + gamma[1] * tau[1]) / m.limit_compression(b);
+    if (open * open + slide >= 1.0) {
+      m.bonds.broken(b) = 1;
+      m.pair_broken(pair) = 1;
+      return;
+    }
+    const double vi = volume(lo), vj = volume(hi), scale = axial * inv_r;
+    double gu[3], gw[3];
+    for (int d = 0; d < 3; ++d) {
+      out[d] = p.u[d] * tau[0] + p.w[d] * tau[1] + scale * yy[d];
+      gu[d] = vi * vj * tau[0] * yy[d];
+      gw[d] = vi * vj * tau[1] * yy[d];
+    }
+    layer_frame::pair_frame_adjoint(p, gu, gw, out + 3, out + 6);
   }
 
   /// Pass 2b for node i: sums its pairs' forces into `force` and their frame derivatives into
@@ -209,13 +225,13 @@ struct LaminaView {
     const double vi = volume(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
       if (m.bonds.broken(b)) continue;
-      const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
+      const int pair = pair_of(i, b);
       if (m.pair_broken(pair)) {
         m.bonds.broken(b) = 1;
         continue;
       }
       const int j = m.bonds.neighbors(b);
-      const double scale = j > i ? volume(j) : -volume(j);  // g V_j on the lower node
+      const double scale = lower(i, j) ? volume(j) : -volume(j);  // g V_j on the lower node
       for (int d = 0; d < 3; ++d) {
         f[d] += scale * m.pair_result(pair, d);
         gt[d] += m.pair_result(pair, 3 + d);
@@ -303,7 +319,8 @@ struct LaminaView {
         wb = in_layer_potential(b, i, eps);
       } else {
         double gamma[3], tau[3];
-        interply_shear(i, j, b, pair_frame(i, j), s.yy, m.bonds.inv_length(b), gamma, tau);
+        interply_shear(i, j, pair_of(i, b), pair_frame(i, j), s.yy, m.bonds.inv_length(b), gamma,
+                       tau);
         wb = 0.5 * m.micromodulus(b) * eps * eps + 0.5 * (gamma[0] * tau[0] + gamma[1] * tau[1]);
       }
       w += 0.5 * wb * length * volume(j);
@@ -316,7 +333,7 @@ struct LaminaView {
 
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const VectorField& velocity, const ScalarField& volume,
-                           const VectorField& force, int count) {
+                           const VectorField& force, int count, const Halo& halo) {
   const LaminaView v{model, x, y, volume, model.has_rate ? velocity : VectorField()};
   if (model.has_rate) {
     Kokkos::parallel_for(
@@ -327,6 +344,8 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
         "pdimpact::lamina_kinematics", NodeRange(0, count),
         KOKKOS_LAMBDA(int i) { v.kinematics<false>(i); });
   }
+  halo.exchange(model.dilatation_term);
+  if (model.has_interply) halo.exchange(model.layer);
   if (model.has_rate) {
     Kokkos::parallel_for(
         "pdimpact::lamina_interply_pairs", NodeRange(0, count),
@@ -339,6 +358,7 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
   Kokkos::parallel_for(
       "pdimpact::lamina_interply_forces", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.interply_forces(i, force); });
+  if (model.has_interply) halo.exchange(model.frame_stress);
   auto in_layer = [&](auto with_rate, auto with_frames) {
     Kokkos::parallel_for(
         "pdimpact::lamina_in_layer_forces", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
@@ -368,11 +388,11 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
         const LaminaModel& m = v.m;
         for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
           const int j = m.bonds.neighbors(b);
-          if (j < i) continue;
+          if (!v.lower(i, j)) continue;
           const layer_frame::PairFrame p = v.pair_frame(i, j);
           double xi[3];
           for (int d = 0; d < 3; ++d) xi[d] = x(j, d) - x(i, d);
-          const int pair = m.interply_pair(m.interply_slot(i) + (b - m.interply_begin(i)));
+          const int pair = v.pair_of(i, b);
           reference(pair, 0) = layer_frame::dot3(p.u, xi);
           reference(pair, 1) = layer_frame::dot3(p.w, xi);
         }
@@ -381,20 +401,21 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
 
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
                                    const VectorField& y, const ScalarField& volume,
-                                   const ScalarField& energy, int count) {
+                                   const ScalarField& energy, int count, const Halo& halo) {
   const LaminaView v{model, x, y, volume, VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics<false>(i); });
+  if (model.has_interply) halo.exchange(model.layer);
   Kokkos::parallel_for(
       "pdimpact::lamina_energy", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { energy(i) = v.energy_density(i); });
 }
 
 double lamina_strain_energy(const LaminaModel& model, const VectorField& x, const VectorField& y,
-                            const ScalarField& volume, int count) {
+                            const ScalarField& volume, int count, const Halo& halo) {
   ScalarField w("pdimpact::lamina_energy_density", count);
-  compute_lamina_energy_density(model, x, y, volume, w, count);
+  compute_lamina_energy_density(model, x, y, volume, w, count, halo);
   double total = 0;
   Kokkos::parallel_reduce(
       "pdimpact::lamina_total_energy", NodeRange(0, count),

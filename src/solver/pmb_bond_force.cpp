@@ -93,12 +93,12 @@ void compute_damage(const BondKernelData& d, const ScalarField& damage, int coun
       });
 }
 
-std::int64_t broken_bond_count(const BondKernelData& d) {
+std::int64_t broken_bond_copies(const BondKernelData& d) {
   std::int64_t count = 0;
   Kokkos::parallel_reduce(
       "pdimpact::broken_bonds", Kokkos::RangePolicy<ExecSpace>(0, d.neighbors.extent(0)),
       KOKKOS_LAMBDA(std::int64_t b, std::int64_t & sum) { sum += d.broken(b); }, count);
-  return count / 2;  // each bond is stored at both ends
+  return count;
 }
 
 double stable_time_step(const BondKernelData& d, const ScalarField& density, int count,

@@ -4,14 +4,17 @@ xml/impact/flat_panel_quick.xml, xml/impact/stringer_panel_quick.xml):
 - the impactor rebounds at a low speed and perforates at a high one (pdimpact run, summary.txt);
 - with --series, `pdimpact v50` on those two speeds writes its table, V50 bracket (their middle),
   fit and plots; cut back to its first shot, `--resume` takes that shot from the table, runs the
-  second again and gives the same result.
+  second again and gives the same result;
+- with --mpiexec "<launcher>", all of it on MPI ranks (1 thread each).
 
 usage: check_impact_outcomes.py <pdimpact> <deck> <work directory> <low> <high> [--series]
+                                [--mpiexec "<launcher>"]
        (speeds in m/s; they replace the deck's impactor velocity "0 0 -<v> <unit>")
 """
 import re
 import csv
 import os
+import shlex
 import subprocess
 import sys
 
@@ -24,6 +27,9 @@ def summary(path):
 def main():
     exe, deck, work = sys.argv[1:4]
     low, high = float(sys.argv[4]), float(sys.argv[5])
+    options = sys.argv[6:]
+    launcher = shlex.split(options[options.index("--mpiexec") + 1]) if "--mpiexec" in options else []
+    pdimpact = launcher + [exe]
     os.makedirs(work, exist_ok=True)
     # Variants live in the work directory: included files keep pointing at the deck's own.
     deck_dir = os.path.dirname(os.path.abspath(deck))
@@ -32,13 +38,13 @@ def main():
     velocity = re.search(r'name="Velocity" type="string" value="(0 0 -[0-9.]+ [a-z/]+)"', text)
     assert velocity, "the deck's impactor does not fly along -z"
     with_speed = lambda v: text.replace(velocity.group(1), f"0 0 -{v:g} m/s")
-    env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
+    env = dict(os.environ, OMP_NUM_THREADS="1" if launcher else "2", OMP_PROC_BIND="false")
     for speed, expected in ((low, "rebound"), (high, "perforation")):
         variant = os.path.join(work, f"quick_{speed:g}.xml")
         with open(variant, "w") as f:
             f.write(with_speed(speed))
         out = os.path.join(work, f"run_{speed}")
-        subprocess.run([exe, "run", variant, "--output", out], env=env, check=True,
+        subprocess.run(pdimpact + ["run", variant, "--output", out], env=env, check=True,
                        stdout=subprocess.DEVNULL, timeout=600)
         s = summary(os.path.join(out, "summary.txt"))
         assert s["outcome"] == expected, f"{speed} m/s: {s['outcome']}, expected {expected}"
@@ -47,7 +53,7 @@ def main():
         print(f"{speed} m/s: {s['outcome']}, residual {residual:.2f} m/s, "
               f"residual energy {float(s['residual_energy_fraction']):.3f}")
 
-    if "--series" not in sys.argv[6:]:
+    if "--series" not in options:
         print("1 passed, 0 failed")
         return
     series = os.path.join(work, "series.xml")
@@ -56,7 +62,7 @@ def main():
                              f'<Parameter name="Velocities" type="string" value="{low:g} {high:g} m/s"/>\n'
                              '    <Parameter name="Lower Velocity"'))
     out = os.path.join(work, "v50")
-    subprocess.run([exe, "v50", series, "--output", out], env=env, check=True,
+    subprocess.run(pdimpact + ["v50", series, "--output", out], env=env, check=True,
                    stdout=subprocess.DEVNULL, timeout=600)
     with open(os.path.join(out, "shots.csv")) as f:
         shots = list(csv.DictReader(f))
@@ -73,7 +79,7 @@ def main():
     with open(os.path.join(out, "shots.csv"), "w") as f:
         f.write("\n".join(table[:2]) + "\n")
     os.remove(os.path.join(out, "v50.txt"))
-    log = subprocess.run([exe, "v50", series, "--output", out, "--resume"], env=env, check=True,
+    log = subprocess.run(pdimpact + ["v50", series, "--output", out, "--resume"], env=env, check=True,
                          capture_output=True, text=True, timeout=600).stdout
     assert "shot_01: " in log and "from shots.csv: rebound" in log, log
     assert "shot_02" in log and log.count("from shots.csv") == 1, log

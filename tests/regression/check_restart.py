@@ -3,10 +3,16 @@
 checkpoint and continued with `pdimpact run --restart` ends bitwise where the uninterrupted
 run ends, and their histories agree row by row after the checkpoint.
 
-usage: check_restart.py <pdimpact> <impact deck> <work directory>
+With --mpiexec, the run that writes the checkpoint uses 2 MPI ranks and the restart 1 rank:
+results do not depend on the ranks (compare_runs.py), so the restarted run still ends bitwise
+where the uninterrupted one ends; its kinetic energy, a sum reduced in another order, agrees to
+1e-12 relative.
+
+usage: check_restart.py <pdimpact> <impact deck> <work directory> [--mpiexec "<2-rank launcher>"]
 """
 import csv
 import os
+import shlex
 import subprocess
 import sys
 
@@ -16,6 +22,7 @@ import numpy as np
 
 def main():
     exe, deck, work = sys.argv[1:4]
+    launcher = shlex.split(sys.argv[5]) if sys.argv[4:5] == ["--mpiexec"] else []
     os.makedirs(work, exist_ok=True)
     text = open(deck).read()
     old = '<Parameter name="End Time" type="string" value="1 ms"/>'
@@ -28,9 +35,10 @@ def main():
     variant = os.path.join(work, "restart.xml")
     with open(variant, "w") as f:
         f.write(text)
-    env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
+    threads = "1" if launcher else "2"
+    env = dict(os.environ, OMP_NUM_THREADS=threads, OMP_PROC_BIND="false")
     straight, resumed = os.path.join(work, "straight"), os.path.join(work, "resumed")
-    subprocess.run([exe, "run", variant, "--output", straight], env=env, check=True,
+    subprocess.run(launcher + [exe, "run", variant, "--output", straight], env=env, check=True,
                    stdout=subprocess.DEVNULL, timeout=600)
     checkpoint = os.path.join(straight, "checkpoint.h5")
     with h5py.File(checkpoint) as f:
@@ -48,9 +56,12 @@ def main():
     common = [s for s in rows["resumed"] if float(s) > 350]
     assert common, "no history after the checkpoint"
     for s in common:
-        for col in ("broken_bonds", "impactor_vz_m_s", "kinetic_energy_J"):
+        for col in ("broken_bonds", "impactor_vz_m_s") + (() if launcher else ("kinetic_energy_J",)):
             assert rows["straight"][s][col] == rows["resumed"][s][col], (s, col)
-    print(f"restart at step 350: final fields bitwise equal, {len(common)} history rows equal")
+        a, b = (float(rows[name][s]["kinetic_energy_J"]) for name in ("straight", "resumed"))
+        assert abs(a - b) <= 1e-12 * abs(a), (s, a, b)
+    ranks = " (checkpoint from 2 ranks, restart on 1)" if launcher else ""
+    print(f"restart at step 350{ranks}: final fields bitwise equal, {len(common)} history rows equal")
     print("1 passed, 0 failed")
 
 

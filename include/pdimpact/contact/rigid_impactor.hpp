@@ -46,11 +46,12 @@ input::SchemaPtr impactor_schema();
 /// `default_stiffness` [N/m] is used when the deck gives no Contact Stiffness.
 RigidImpactor read_impactor(const input::Section& s, double default_stiffness);
 
-/// Adds the contact force densities to `force` and sets the impactor's force and contact
-/// energy. Sums over nodes in a fixed order, so the impactor's motion does not depend on the
-/// thread count.
+/// Adds the contact force densities to the first `count` (owned) nodes' `force` and sets the
+/// impactor's force and contact energy, summed over all ranks (collective) in global node order
+/// (`global_id`), so the impactor's motion depends on neither the threads nor the ranks.
 void apply_contact(RigidImpactor& impactor, const VectorField& y, const VectorField& v,
-                   const ScalarField& volume, const VectorField& force, int count);
+                   const ScalarField& volume, const VectorField& force, int count,
+                   const IndexField& global_id);
 
 // ---- inline geometry ----
 

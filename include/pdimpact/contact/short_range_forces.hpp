@@ -12,6 +12,7 @@
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/input/deck.hpp"
 #include "pdimpact/input/schema.hpp"
+#include "pdimpact/parallel/halo.hpp"
 
 namespace pdimpact {
 
@@ -24,29 +25,45 @@ struct ShortRangeSettings {
 input::SchemaPtr short_range_schema();
 ShortRangeSettings read_short_range(const input::Section& s);
 
+/// Under MPI, contact partners owned by other ranks come as contact ghosts: at each pair-list
+/// build every rank sends the owned nodes within the list's reach of another rank's owned
+/// nodes' bounding box (current positions), and their positions travel every step until the
+/// next build. Each pair's partners are summed in global id order, so the forces do not depend
+/// on the ranks.
 class ShortRangeForces {
  public:
-  /// `spacing` the smallest lattice spacing of each node's region; `stiffness` the nodes'
-  /// micromoduli.
+  /// Per local node (owned first): `spacing` the smallest lattice spacing of its region,
+  /// `stiffness` its micromodulus, its volume and global id; `owned` the owned count.
   ShortRangeForces(const ShortRangeSettings& settings, const ScalarField& spacing,
-                   const ScalarField& stiffness, const ScalarField& volume);
+                   const ScalarField& stiffness, const ScalarField& volume,
+                   const IndexField& global_id, int owned);
 
-  /// Rebuilds the pair list when needed, then adds the repulsion to `force`.
+  /// Rebuilds the pair list when needed (collective), then adds the repulsion to the owned
+  /// nodes' `force`.
   void add_forces(const VectorField& y, const VectorField& force);
-  /// Energy of the current overlaps [J].
-  double energy(const VectorField& y) const;
+  /// This rank's share (owned nodes) of the energy of the overlaps at the last add_forces [J].
+  double energy() const;
   /// A bound on the stiffness the repulsion adds to a node, per unit volume (12 partners at
-  /// once), for the stable time step.
+  /// once), for the stable time step; over all ranks.
   double stable_step_stiffness() const;
   long rebuilds() const { return rebuilds_; }
+  /// Contact ghosts at the last build (nodes of other ranks within reach).
+  int contact_ghosts() const { return static_cast<int>(position_.extent(0)) - owned_; }
 
  private:
-  void rebuild(const VectorField& y);
+  void rebuild();
 
   ShortRangeSettings settings_;
+  int owned_ = 0;
+  ScalarField own_spacing_, own_stiffness_, own_volume_;  // the local nodes' (owned rows read)
+  IndexField own_id_;
+  // Owned nodes, then contact ghosts:
   ScalarField spacing_, stiffness_, volume_;
+  IndexField id_;
+  VectorField position_;  // current
+  VectorField built_at_;  // at the last build
+  Halo halo_;
   double max_spacing_ = 0;
-  VectorField built_at_;  // positions at the last build
   BondList pairs_;
   long rebuilds_ = 0;
 };

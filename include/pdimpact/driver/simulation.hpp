@@ -21,6 +21,7 @@
 #include "pdimpact/material/laminate_definition.hpp"
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/material/pmb_properties.hpp"
+#include "pdimpact/parallel/partition.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
 #include "pdimpact/solver/pmb_bond_force.hpp"
 
@@ -80,13 +81,17 @@ class Simulation {
   double horizon() const { return horizon_; }
   double grid_spacing() const { return grid_spacing_; }
 
+  // Totals over all ranks (collective under MPI).
   double kinetic_energy() const;
   double strain_energy() const;
   std::array<double, 3> linear_momentum() const;
-  std::int64_t broken_bonds() const { return broken_bond_count(bond_data()); }
+  std::int64_t broken_bonds() const;
   BondKernelData bond_data() const;
 
+  /// This rank's nodes (owned, then ghosts) and bonds; the whole model on one rank.
   const Nodes& nodes() const { return nodes_; }
+  int global_node_count() const { return global_nodes_; }
+  const Partition& partition() const { return partition_; }
   const BondList& bonds() const { return bonds_; }
   const NodeProperties& properties() const { return properties_; }
   const std::vector<PmbMaterial>& materials() const { return materials_; }
@@ -98,7 +103,7 @@ class Simulation {
   /// The rigid impactor, or nullptr when the deck has none.
   const RigidImpactor* impactor() const { return impactor_ ? &*impactor_ : nullptr; }
   /// Energy of short-range overlaps (0 when the deck has no Short-Range Forces) [J].
-  double short_range_energy() const { return short_range_ ? short_range_->energy(y_) : 0.0; }
+  double short_range_energy() const;
   const PhaseTimer& timers() const { return timers_; }
   PhaseTimer& timers() { return timers_; }
   /// Bytes held by node and bond arrays.
@@ -106,6 +111,8 @@ class Simulation {
   std::size_t bond_bytes() const;
 
  private:
+  /// Cuts the model down to this rank's partition; refuses more ranks than the model can use.
+  void distribute();
   void compute_forces();
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
@@ -127,6 +134,9 @@ class Simulation {
   std::vector<Region> regions_;
   Nodes nodes_;
   BondList bonds_;
+  Partition partition_;
+  int global_nodes_ = 0;
+  std::int64_t global_stored_bonds_ = 0;
   NodeProperties properties_;
   std::vector<NodeSet> node_sets_;
   std::vector<BoundaryCondition> conditions_;

@@ -39,7 +39,12 @@ struct LaminaModel {
   bool has_rate = false;             // some node has tau > 0
   bool has_interply = false;         // some layers are bonded (frames and frame forces)
   std::int64_t bondline_bonds = 0;   // interply bonds across skin-stringer bondlines
-  // Interply pairs, each computed once (by its lower-numbered node): per node the first slot of
+  // Under MPI the arrays hold this rank's partition (parallel/partition.hpp): `owned` nodes,
+  // then ghosts without bonds. Pairs are ordered by global id, which does not depend on it.
+  int owned = 0;
+  IndexField global_id;
+  // Interply pairs, each computed once per rank (by its lower node, or by the owned end where
+  // the other is a ghost, always oriented from the lower global id): per node the first slot of
   // its interply bonds (bond b's slot is interply_slot(i) + b - interply_begin(i)), per slot
   // the pair, and per pair the reference bond vector's tangential (u, w) components in its
   // pair frame (layer_frame.hpp; from the lower node, so that the reference state has no shear

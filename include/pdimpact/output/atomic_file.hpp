@@ -10,6 +10,10 @@ namespace pdimpact::output {
 /// temporary is removed and a RunError names the file.
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
+/// The same for a file every MPI rank writes together (parallel HDF5): all ranks call `write`,
+/// which must end with the file closed by all; rank 0 then renames it.
+void write_atomically_together(const std::string& path,
+                               const std::function<void(const std::string&)>& write);
 
 /// Writes `text` to `path` atomically.
 void write_text_atomically(const std::string& path, const std::string& text);

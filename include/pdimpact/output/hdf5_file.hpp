@@ -12,12 +12,17 @@ namespace pdimpact::output {
 class H5File {
  public:
   enum class Mode { Create, Read };
-  H5File(const std::string& path, Mode mode);
+  /// `shared`: every MPI rank opens the same file (MPI-IO; every call below is then collective)
+  /// and writes its rows with dataset_rows. On one rank an ordinary file.
+  H5File(const std::string& path, Mode mode, bool shared = false);
   ~H5File();
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;
 
   void dataset(const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols);
+  /// A rows x cols dataset of which this rank writes rows [first, first + count) from `data`.
+  void dataset_rows(const std::string& name, hid_t type, const void* data, hsize_t rows,
+                    hsize_t cols, hsize_t first, hsize_t count);
   void attribute(const std::string& name, double value);
   /// Reads a dataset into `data` (rows x cols elements of `type`); the shape must match.
   void read(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols) const;
@@ -28,6 +33,7 @@ class H5File {
  private:
   std::string path_;
   hid_t id_ = -1;
+  bool parallel_ = false;  // opened with MPI-IO by every rank
 };
 
 }  // namespace pdimpact::output

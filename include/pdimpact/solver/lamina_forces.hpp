@@ -17,16 +17,18 @@
 // Every pass sums each node's own bonds in list order: thread-count independent.
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/material/lamina_model.hpp"
+#include "pdimpact/parallel/halo.hpp"
 
 namespace pdimpact {
 
 /// Overwrites `force` with the bond force densities; `velocity` feeds the rate term
 /// tau c eps-dot of fibre, matrix and interply-normal responses and tau k theta-dot of the
 /// dilatation (eps-dot from the relative
-/// velocity along the deformed bond).
+/// velocity along the deformed bond). `count` owned nodes; under MPI y and velocity must be
+/// current on the ghosts, and `halo` carries the passes' results to them.
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const VectorField& velocity, const ScalarField& volume,
-                           const VectorField& force, int count);
+                           const VectorField& force, int count, const Halo& halo = Halo());
 /// Fills model.interply_reference: each interply bond's reference vector in its reference pair
 /// frame, u and w components (called once by build_lamina_model).
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
@@ -35,9 +37,10 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
 /// Strain energy density of each node [J/m^3] (pass 1 must be current: call after forces).
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
                                    const VectorField& y, const ScalarField& volume,
-                                   const ScalarField& energy, int count);
+                                   const ScalarField& energy, int count, const Halo& halo = Halo());
+/// This rank's part of the strain energy (owned nodes) [J].
 double lamina_strain_energy(const LaminaModel& model, const VectorField& x, const VectorField& y,
-                            const ScalarField& volume, int count);
+                            const ScalarField& volume, int count, const Halo& halo = Halo());
 /// Silling-Askari step with each bond's own stiffness and a bound for the dilatation term,
 /// reduced for the rate term's damping by sqrt(1 + zeta^2) - zeta, zeta = tau / dt_i [s].
 double lamina_stable_time_step(const LaminaModel& model, const ScalarField& density,

@@ -46,8 +46,9 @@ double total_strain_energy(const BondKernelData& data, int count);
 /// Fraction of each node's bonds that are broken.
 void compute_damage(const BondKernelData& data, const ScalarField& damage, int count);
 
-/// Number of broken bonds (each physical bond counted once).
-std::int64_t broken_bond_count(const BondKernelData& data);
+/// Broken stored bonds: each physical bond is stored at both ends, so twice its count over all
+/// ranks (ghost nodes store no bonds).
+std::int64_t broken_bond_copies(const BondKernelData& data);
 
 /// Silling-Askari stable step min_i sqrt(2 rho_i / (sum_j V_j c_ij / |xi_ij| + k / V_i)) [s],
 /// before the safety factor; `node_spring` k [N/m] is a contact spring every node may carry.

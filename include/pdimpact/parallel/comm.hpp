@@ -1,0 +1,39 @@
+#pragma once
+// The few MPI operations pdimpact uses, over MPI_COMM_WORLD. Without MPI_Init (unit tests that
+// never start MPI) every call behaves as on one rank. All calls except rank() and size() are
+// collective: every rank must make them in the same order.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pdimpact::comm {
+
+int rank();
+int size();
+inline bool root() {
+  return rank() == 0;
+}
+
+double sum(double local);
+std::int64_t sum(std::int64_t local);
+double min(double local);
+double max(double local);
+int max(int local);
+int min(int local);
+
+/// Every rank's `local` values, concatenated in rank order, on every rank.
+std::vector<double> all_gather(const std::vector<double>& local);
+std::vector<std::int64_t> all_gather(const std::vector<std::int64_t>& local);
+
+/// Sends send[q] to rank q; returns what each rank q sent here, indexed by q.
+std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& send);
+std::vector<std::vector<std::int64_t>> exchange(const std::vector<std::vector<std::int64_t>>& send);
+
+/// Rank `from`'s text on every rank.
+std::string broadcast(const std::string& text, int from);
+
+/// Ends every rank at once with `code` (MPI_Abort): for errors only some ranks saw while others
+/// may be waiting in a collective call. Returns on one rank without MPI.
+void abort_all(int code);
+
+}  // namespace pdimpact::comm

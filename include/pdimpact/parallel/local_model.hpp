@@ -1,0 +1,20 @@
+#pragma once
+// Cuts the whole model down to one rank's partition (parallel/partition.hpp): per-node arrays
+// keep the partition's rows, bond arrays the owned nodes' bonds with partners renumbered to
+// local rows, node sets their owned nodes.
+#include "pdimpact/family/bond_list.hpp"
+#include "pdimpact/geometry/node_set.hpp"
+#include "pdimpact/geometry/nodes.hpp"
+#include "pdimpact/material/lamina_model.hpp"
+#include "pdimpact/material/pmb_properties.hpp"
+#include "pdimpact/parallel/partition.hpp"
+
+namespace pdimpact {
+
+Nodes local_nodes(const Nodes& nodes, const Partition& p);
+BondList local_bonds(const BondList& bonds, const Partition& p);
+NodeProperties local_properties(const NodeProperties& properties, const Partition& p);
+LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p);
+NodeSet local_node_set(const NodeSet& set, const Partition& p);
+
+}  // namespace pdimpact

@@ -1,0 +1,29 @@
+#pragma once
+// This rank's part of the model: the nodes it owns (by recursive coordinate bisection), in
+// ascending global id, then ghost copies of every node an owned node is bonded to, grouped by
+// owning rank. Bonds are kept for owned nodes only, in their global order, so each node sums its
+// bonds exactly as on one rank. The model is built whole on every rank, then cut down.
+#include <cstdint>
+#include <vector>
+
+#include "pdimpact/core/types.hpp"
+#include "pdimpact/family/bond_list.hpp"
+#include "pdimpact/parallel/halo.hpp"
+
+namespace pdimpact {
+
+struct Partition {
+  int owned = 0;
+  std::vector<int> local_to_global;   // owned nodes, then ghosts
+  std::vector<int> global_to_local;   // -1 where neither owned nor a ghost here
+  std::vector<std::int64_t> bond_of;  // global bond index of each local bond
+  Halo halo;
+
+  int local_count() const { return static_cast<int>(local_to_global.size()); }
+  int ghosts() const { return local_count() - owned; }
+};
+
+/// This rank's partition of the nodes with positions `x` and bonds `bonds` over `ranks` ranks.
+Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank);
+
+}  // namespace pdimpact

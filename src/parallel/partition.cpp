@@ -1,0 +1,68 @@
+#include "pdimpact/parallel/partition.hpp"
+
+#include <algorithm>
+
+#include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/decomposition.hpp"
+
+namespace pdimpact {
+
+Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank) {
+  const int n = static_cast<int>(x.extent(0));
+  const std::vector<int> owner = ranks > 1 ? bisect_nodes(x, ranks) : std::vector<int>(n, 0);
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
+  const auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.neighbors);
+
+  Partition p;
+  p.global_to_local.assign(n, -1);
+  for (int g = 0; g < n; ++g) {
+    if (owner[g] != rank) continue;
+    p.global_to_local[g] = static_cast<int>(p.local_to_global.size());
+    p.local_to_global.push_back(g);
+    for (auto b = offsets(g); b < offsets(g + 1); ++b) p.bond_of.push_back(b);
+  }
+  p.owned = p.local_count();
+  // Ghosts: the owned nodes' bond partners owned elsewhere, by (owner, global id).
+  std::vector<std::pair<int, int>> ghosts;
+  for (int k = 0; k < p.owned; ++k) {
+    const int g = p.local_to_global[k];
+    for (auto b = offsets(g); b < offsets(g + 1); ++b) {
+      const int j = neighbors(b);
+      if (owner[j] != rank) ghosts.emplace_back(owner[j], j);
+    }
+  }
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+
+  std::vector<Halo::Neighbor> halo;
+  std::vector<std::vector<std::int64_t>> wanted(ranks);
+  for (const auto& [q, g] : ghosts) {
+    if (halo.empty() || halo.back().rank != q) {
+      halo.emplace_back();
+      halo.back().rank = q;
+      halo.back().receive_begin = p.local_count();
+    }
+    ++halo.back().receive_count;
+    p.global_to_local[g] = p.local_count();
+    p.local_to_global.push_back(g);
+    wanted[q].push_back(g);
+  }
+  // Each owner learns which of its nodes every other rank holds as ghosts, in that rank's order.
+  const auto requested = comm::exchange(wanted);
+  for (int q = 0; q < ranks; ++q) {
+    if (requested[q].empty()) continue;
+    auto it = std::find_if(halo.begin(), halo.end(), [&](const auto& h) { return h.rank == q; });
+    if (it == halo.end()) {
+      halo.emplace_back();
+      halo.back().rank = q;
+      halo.back().receive_begin = p.local_count();
+      it = halo.end() - 1;
+    }
+    for (auto g : requested[q]) it->send.push_back(p.global_to_local[g]);
+  }
+  std::sort(halo.begin(), halo.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
+  p.halo = Halo(std::move(halo));
+  return p;
+}
+
+}  // namespace pdimpact
