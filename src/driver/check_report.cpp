@@ -135,7 +135,10 @@ void Simulation::print_check(std::ostream& os) const {
   for (const auto& l : laminae_) print_lamina(os, l);
   for (const auto& l : laminates_) print_laminate_report(os, l, laminae_[l.material]);
   if (lamina_) print_lamina_calibration(os, *lamina_);
-  for (const auto& s : node_sets_) os << "  node set " << s.name << ": " << s.size() << " nodes\n";
+  for (const auto& s : node_sets_) {
+    os << "  node set " << s.name << ": " << comm::sum(static_cast<std::int64_t>(s.size()))
+       << " nodes\n";
+  }
   if (impactor_) {
     const RigidImpactor& m = *impactor_;
     const char* shapes[] = {"sphere", "flat cylinder", "hemispherical cylinder"};

@@ -24,7 +24,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
   auto broken = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds_.broken);
   const std::vector<double> flags(broken.data(), broken.data() + broken.size());
   const std::vector<double> collected =
-      collect_rows(flags.data(), 1, partition_.bond_of, global_stored_bonds_, true);
+      collect_rows(flags.data(), 1, partition_.global_bonds(), global_stored_bonds_, true);
   if (!comm::root()) return;
   const std::vector<std::uint8_t> all_broken(collected.begin(), collected.end());
   output::write_atomically(path, [&](const std::string& temporary) {
@@ -73,8 +73,9 @@ void Simulation::restore_checkpoint(const std::string& path) {
   std::vector<std::uint8_t> all_broken(global_stored_bonds_);
   file.read("broken", H5T_NATIVE_UINT8, all_broken.data(), global_stored_bonds_, 1);
   auto broken = Kokkos::create_mirror_view(bonds_.broken);
-  for (std::size_t b = 0; b < partition_.bond_of.size(); ++b) {
-    broken(b) = all_broken[partition_.bond_of[b]];
+  const std::vector<std::int64_t> bond_of = partition_.global_bonds();
+  for (std::size_t b = 0; b < bond_of.size(); ++b) {
+    broken(b) = all_broken[bond_of[b]];
   }
   Kokkos::deep_copy(bonds_.broken, broken);
   if (impactor_) {

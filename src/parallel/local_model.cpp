@@ -47,7 +47,8 @@ BondList local_bonds(const BondList& bonds, const Partition& p) {
   const auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.neighbors);
   std::vector<std::int64_t> local_offsets(p.local_count() + 1, 0);
   std::vector<int> local_neighbors;
-  local_neighbors.reserve(p.bond_of.size());
+  const std::vector<std::int64_t> bond_of = p.global_bonds();
+  local_neighbors.reserve(bond_of.size());
   for (int i = 0; i < p.owned; ++i) {
     const int g = p.local_to_global[i];
     for (auto b = offsets(g); b < offsets(g + 1); ++b) {
@@ -59,8 +60,8 @@ BondList local_bonds(const BondList& bonds, const Partition& p) {
   BondList local;
   local.offsets = to_device(local_offsets, bonds.offsets.label());
   local.neighbors = to_device(local_neighbors, bonds.neighbors.label());
-  local.inv_length = take_rows(bonds.inv_length, p.bond_of);
-  local.broken = take_rows(bonds.broken, p.bond_of);
+  local.inv_length = take_rows(bonds.inv_length, bond_of);
+  local.broken = take_rows(bonds.broken, bond_of);
   return local;
 }
 
@@ -76,10 +77,11 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p) {
   m.bonds = local_bonds(model.bonds, p);
   m.owned = p.owned;
   m.global_id = to_device(rows, "pdimpact::lamina_global_id");
-  m.family = take_rows(model.family, p.bond_of);
-  m.micromodulus = take_rows(model.micromodulus, p.bond_of);
-  m.limit_tension = take_rows(model.limit_tension, p.bond_of);
-  m.limit_compression = take_rows(model.limit_compression, p.bond_of);
+  const std::vector<std::int64_t> bond_of = p.global_bonds();
+  m.family = take_rows(model.family, bond_of);
+  m.micromodulus = take_rows(model.micromodulus, bond_of);
+  m.limit_tension = take_rows(model.limit_tension, bond_of);
+  m.limit_compression = take_rows(model.limit_compression, bond_of);
   for (ScalarField* f : {&m.dilatation, &m.weighted_volume, &m.shear13, &m.shear23, &m.fiber_cos,
                          &m.fiber_sin, &m.softening, &m.rate_time, &m.theta, &m.dilatation_term}) {
     *f = take_rows(*f, rows);

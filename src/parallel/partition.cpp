@@ -7,6 +7,14 @@
 
 namespace pdimpact {
 
+std::vector<std::int64_t> Partition::global_bonds() const {
+  std::vector<std::int64_t> bonds;
+  for (int i = 0; i < owned; ++i) {
+    for (int k = 0; k < bond_count[i]; ++k) bonds.push_back(first_bond[i] + k);
+  }
+  return bonds;
+}
+
 Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank) {
   const int n = static_cast<int>(x.extent(0));
   const std::vector<int> owner = ranks > 1 ? bisect_nodes(x, ranks) : std::vector<int>(n, 0);
@@ -19,7 +27,8 @@ Partition make_partition(const VectorField& x, const BondList& bonds, int ranks,
     if (owner[g] != rank) continue;
     p.global_to_local[g] = static_cast<int>(p.local_to_global.size());
     p.local_to_global.push_back(g);
-    for (auto b = offsets(g); b < offsets(g + 1); ++b) p.bond_of.push_back(b);
+    p.first_bond.push_back(offsets(g));
+    p.bond_count.push_back(static_cast<int>(offsets(g + 1) - offsets(g)));
   }
   p.owned = p.local_count();
   // Ghosts: the owned nodes' bond partners owned elsewhere, by (owner, global id).

@@ -14,13 +14,18 @@ namespace pdimpact {
 
 struct Partition {
   int owned = 0;
-  std::vector<int> local_to_global;   // owned nodes, then ghosts
-  std::vector<int> global_to_local;   // -1 where neither owned nor a ghost here
-  std::vector<std::int64_t> bond_of;  // global bond index of each local bond
+  std::vector<int> local_to_global;  // owned nodes, then ghosts
+  std::vector<int> global_to_local;  // -1 where neither owned nor a ghost here
+  // Per owned node: the global index of its first bond and its bond count (its local bonds are
+  // the global ones in order).
+  std::vector<std::int64_t> first_bond;
+  std::vector<int> bond_count;
   Halo halo;
 
   int local_count() const { return static_cast<int>(local_to_global.size()); }
   int ghosts() const { return local_count() - owned; }
+  /// The global bond index of each local bond (8 B per bond: built when needed, not kept).
+  std::vector<std::int64_t> global_bonds() const;
 };
 
 /// This rank's partition of the nodes with positions `x` and bonds `bonds` over `ranks` ranks.
