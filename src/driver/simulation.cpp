@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "pdimpact/core/error.hpp"
@@ -209,11 +210,14 @@ void Simulation::distribute() {
   const double worst = comm::max(ratio);
   if (worst > kMostGhostsPerNode) {
     std::ostringstream os;
-    os << "the model's " << global_nodes_ << " nodes on " << ranks << " MPI ranks leave "
-       << (worst > 1e299 ? std::string("a rank without nodes")
-                         : "a rank with " + std::to_string(worst).substr(0, 4) +
-                               " ghost copies per owned node")
-       << " (at most " << kMostGhostsPerNode
+    os << std::setprecision(3) << "the model's " << global_nodes_ << " nodes on " << ranks
+       << " MPI ranks leave a rank with ";
+    if (worst > 1e299) {
+      os << "no nodes";
+    } else {
+      os << worst << " ghost copies per owned node";
+    }
+    os << " (at most " << kMostGhostsPerNode
        << " are sensible: beyond that the ranks mostly exchange halos); run with fewer ranks";
     throw InputError(file_, "", os.str());
   }

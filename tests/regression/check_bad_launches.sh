@@ -38,7 +38,7 @@ expect() {  # name, expected exit status ('nonzero' or a number), expected messa
 }
 
 expect "too many ranks" 1 \
-  "tiny_cube.xml: the model's 64 nodes on 4 MPI ranks leave a rank with" \
+  "tiny_cube.xml: the model's 64 nodes on 4 MPI ranks leave a rank with 3 ghost copies" \
   "${launch[@]}" -np 4 "$exe" run "$decks/tiny_cube.xml" --output "$work/too_many"
 expect "a rank cannot read its deck" 1 \
   "$work/missing.xml" \

@@ -32,6 +32,9 @@ ShortRangeSettings read_short_range(const input::Section& s);
 /// on the ranks.
 class ShortRangeForces {
  public:
+  /// Per contact row: global id, smallest lattice spacing, micromodulus, volume.
+  using Constants = Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace>;
+
   /// Per local node (owned first): `spacing` the smallest lattice spacing of its region,
   /// `stiffness` its micromodulus, its volume and global id; `owned` the owned count.
   ShortRangeForces(const ShortRangeSettings& settings, const ScalarField& spacing,
@@ -47,22 +50,17 @@ class ShortRangeForces {
   /// once), for the stable time step; over all ranks.
   double stable_step_stiffness() const;
   long rebuilds() const { return rebuilds_; }
-  /// Contact ghosts at the last build (nodes of other ranks within reach).
-  int contact_ghosts() const { return static_cast<int>(position_.extent(0)) - owned_; }
 
  private:
   void rebuild();
 
   ShortRangeSettings settings_;
   int owned_ = 0;
-  ScalarField own_spacing_, own_stiffness_, own_volume_;  // the local nodes' (owned rows read)
-  IndexField own_id_;
-  // Owned nodes, then contact ghosts:
-  ScalarField spacing_, stiffness_, volume_;
-  IndexField id_;
-  VectorField position_;  // current
+  Constants own_;         // the owned nodes'
+  Constants node_;        // owned nodes, then contact ghosts
+  VectorField position_;  // current, of node_'s rows
   VectorField built_at_;  // at the last build
-  Halo halo_;
+  Halo halo_;             // the contact ghosts' owners
   double max_spacing_ = 0;
   BondList pairs_;
   long rebuilds_ = 0;

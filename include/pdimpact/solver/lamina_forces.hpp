@@ -4,7 +4,8 @@
 //      t_i = F e_x / |F e_x| and n_i = F e_x x F e_y / |F e_x x F e_y|, F the gradient of the
 //      node's intact in-layer bonds ((sum Y (x) p V)(sum p (x) p V)^-1, p = the bond in the
 //      layer's plane coordinates: x-y for plates, x and arc length for hat stringers);
-//   2, per interply pair (computed once by its lower node, then gathered by both ends):
+//   2, per interply pair (computed once by its lower node, then gathered by both ends; under MPI
+//      a pair with a ghost end is computed by the owned end, oriented from the lower global id):
 //      c_n eps e V_j  +  R_ij S gamma V_j, gamma the tangential stretch
 //      of the bond in the pair frame R_ij = [u, n x u, n] from the mean of both nodes' t and n
 //      (the same at both ends: equal and opposite forces; objective: it turns with a rigid
