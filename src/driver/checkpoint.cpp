@@ -1,4 +1,5 @@
 // Checkpoint and restart: everything the time loop carries from one step to the next.
+#include <algorithm>
 #include <vector>
 
 #include "pdimpact/core/error.hpp"
@@ -17,42 +18,51 @@ constexpr int kImpactorValues = 11;  // position, velocity, force, contact energ
 }  // namespace
 
 void Simulation::write_checkpoint(const std::string& path) const {
-  // Rank 0 writes the whole model's state in global order, gathered from the ranks' owned rows.
+  // All ranks write one file together (parallel HDF5): each its block of the nodes and of the
+  // stored bonds, in global order.
+  const int rank = comm::rank(), ranks = comm::size();
+  const RowBlock nodes = even_block(global_nodes_, rank, ranks);
+  const RowBlock bonds = even_block(global_stored_bonds_, rank, ranks);
   const VectorField fields[] = {u_, v_, y_, f_};
-  std::vector<double> whole[4];
-  for (int k = 0; k < 4; ++k) whole[k] = collect_nodes(fields[k], partition_, global_nodes_, true);
+  std::vector<double> block[4];
+  for (int k = 0; k < 4; ++k) block[k] = collect_nodes(fields[k], partition_, global_nodes_);
   auto broken = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds_.broken);
   const std::vector<double> flags(broken.data(), broken.data() + broken.size());
   const std::vector<double> collected =
-      collect_rows(flags.data(), 1, partition_.global_bonds(), global_stored_bonds_, true);
-  if (!comm::root()) return;
-  const std::vector<std::uint8_t> all_broken(collected.begin(), collected.end());
-  output::write_atomically(path, [&](const std::string& temporary) {
-    output::H5File file(temporary, output::H5File::Mode::Create);
+      collect_rows(flags.data(), 1, partition_.global_bonds(), global_stored_bonds_);
+  const std::vector<std::uint8_t> broken_block(collected.begin(), collected.end());
+  output::write_atomically_together(path, [&](const std::string& temporary) {
+    output::H5File file(temporary, output::H5File::Mode::Create, true);
     file.attribute("step", static_cast<double>(step_));
     file.attribute("time", time_);
     file.attribute("time_step", dt_);
     file.attribute("nodes", global_nodes_);
     file.attribute("stored_bonds", static_cast<double>(global_stored_bonds_));
     for (int k = 0; k < 4; ++k) {
-      file.dataset(kFields[k], H5T_NATIVE_DOUBLE, whole[k].data(), global_nodes_, 3);
+      file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
+                        nodes.first, nodes.count);
     }
-    file.dataset("broken", H5T_NATIVE_UINT8, all_broken.data(), global_stored_bonds_, 1);
+    file.dataset_rows("broken", H5T_NATIVE_UINT8, broken_block.data(), global_stored_bonds_, 1,
+                      bonds.first, bonds.count);
     if (impactor_) {
       const RigidImpactor& m = *impactor_;
       const double values[kImpactorValues] = {m.position[0],    m.position[1],      m.position[2],
                                               m.velocity[0],    m.velocity[1],      m.velocity[2],
                                               m.force[0],       m.force[1],         m.force[2],
                                               m.contact_energy, shot_->peak_force()};
-      file.dataset("impactor", H5T_NATIVE_DOUBLE, values, kImpactorValues, 1);
+      file.dataset_rows("impactor", H5T_NATIVE_DOUBLE, values, kImpactorValues, 1, 0,
+                        rank == 0 ? kImpactorValues : 0);
     }
     file.close();
   });
 }
 
 void Simulation::restore_checkpoint(const std::string& path) {
-  // Every rank reads the whole file and keeps its rows.
-  output::H5File file(path, output::H5File::Mode::Read);
+  // Each rank reads its blocks and fetches the rows it holds from the others' blocks.
+  const int rank = comm::rank(), ranks = comm::size();
+  const RowBlock nodes = even_block(global_nodes_, rank, ranks);
+  const RowBlock bonds = even_block(global_stored_bonds_, rank, ranks);
+  output::H5File file(path, output::H5File::Mode::Read, true);
   if (file.read_attribute("nodes") != global_nodes_ ||
       file.read_attribute("stored_bonds") != static_cast<double>(global_stored_bonds_) ||
       file.read_attribute("time_step") != dt_) {
@@ -60,23 +70,26 @@ void Simulation::restore_checkpoint(const std::string& path) {
                    " was written by another model (node or bond count or time step "
                    "differ from this deck's)");
   }
+  const std::vector<std::int64_t> local_nodes(partition_.local_to_global.begin(),
+                                              partition_.local_to_global.end());
   const VectorField fields[] = {u_, v_, y_, f_};
-  std::vector<double> whole(static_cast<std::size_t>(global_nodes_) * 3);
+  std::vector<double> block(static_cast<std::size_t>(nodes.count) * 3);
   for (int k = 0; k < 4; ++k) {
-    file.read(kFields[k], H5T_NATIVE_DOUBLE, whole.data(), global_nodes_, 3);
+    file.read_rows(kFields[k], H5T_NATIVE_DOUBLE, block.data(), global_nodes_, 3, nodes.first,
+                   nodes.count);
+    const std::vector<double> rows = fetch_rows(block, 3, global_nodes_, local_nodes);
     auto host = Kokkos::create_mirror_view(fields[k]);
-    for (int i = 0; i < nodes_.count; ++i) {
-      for (int d = 0; d < 3; ++d) host(i, d) = whole[3 * partition_.local_to_global[i] + d];
-    }
+    std::copy(rows.begin(), rows.end(), host.data());
     Kokkos::deep_copy(fields[k], host);
   }
-  std::vector<std::uint8_t> all_broken(global_stored_bonds_);
-  file.read("broken", H5T_NATIVE_UINT8, all_broken.data(), global_stored_bonds_, 1);
+  std::vector<std::uint8_t> broken_block(bonds.count);
+  file.read_rows("broken", H5T_NATIVE_UINT8, broken_block.data(), global_stored_bonds_, 1,
+                 bonds.first, bonds.count);
+  const std::vector<double> flags =
+      fetch_rows(std::vector<double>(broken_block.begin(), broken_block.end()), 1,
+                 global_stored_bonds_, partition_.global_bonds());
   auto broken = Kokkos::create_mirror_view(bonds_.broken);
-  const std::vector<std::int64_t> bond_of = partition_.global_bonds();
-  for (std::size_t b = 0; b < bond_of.size(); ++b) {
-    broken(b) = all_broken[bond_of[b]];
-  }
+  for (std::size_t b = 0; b < flags.size(); ++b) broken(b) = static_cast<std::uint8_t>(flags[b]);
   Kokkos::deep_copy(bonds_.broken, broken);
   if (impactor_) {
     double values[kImpactorValues];

@@ -23,7 +23,7 @@ RunSummary Simulation::run(std::ostream& log) {
   const bool writer = comm::root();
   const std::string dir = output_.directory;
   const int global = global_nodes_;
-  auto block = [&](const auto& field) { return collect_nodes(field, partition_, global, false); };
+  auto block = [&](const auto& field) { return collect_nodes(field, partition_, global); };
   if (writer) output::remove_previous_output(dir);
   output::FieldWriter fields(dir, global, block(nodes_.x), block(nodes_.volume),
                              block(nodes_.material), block(nodes_.region));

@@ -4,6 +4,23 @@
 #include "pdimpact/parallel/comm.hpp"
 
 namespace pdimpact::output {
+namespace {
+
+/// Selects rows [first, first + count) of a dataset's `file_space` (`rank` 1 or 2, `cols` per
+/// row); returns the matching memory space (close it with H5Sclose).
+hid_t select_rows(hid_t file_space, int rank, hsize_t cols, hsize_t first, hsize_t count) {
+  const hsize_t start[2] = {first, 0}, block[2] = {count, cols};
+  const hid_t memory_space = H5Screate_simple(rank, block, nullptr);
+  if (count > 0) {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, block, nullptr);
+  } else {
+    H5Sselect_none(file_space);
+    H5Sselect_none(memory_space);
+  }
+  return memory_space;
+}
+
+}  // namespace
 
 H5File::H5File(const std::string& path, Mode mode, bool shared)
     : path_(path), parallel_(shared && comm::size() > 1) {
@@ -32,30 +49,12 @@ H5File::~H5File() {
   if (id_ >= 0) H5Fclose(id_);
 }
 
-void H5File::dataset(const std::string& name, hid_t type, const void* data, hsize_t rows,
-                     hsize_t cols) {
-  const hsize_t dims[2] = {rows, cols};
-  const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-  const hid_t set =
-      H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  if (set >= 0) H5Dclose(set);
-  H5Sclose(space);
-  if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
-}
-
 void H5File::dataset_rows(const std::string& name, hid_t type, const void* data, hsize_t rows,
                           hsize_t cols, hsize_t first, hsize_t count) {
-  const hsize_t dims[2] = {rows, cols}, start[2] = {first, 0}, block[2] = {count, cols};
+  const hsize_t dims[2] = {rows, cols};
   const int rank = cols > 1 ? 2 : 1;
   const hid_t file_space = H5Screate_simple(rank, dims, nullptr);
-  const hid_t memory_space = H5Screate_simple(rank, block, nullptr);
-  if (count > 0) {
-    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, block, nullptr);
-  } else {
-    H5Sselect_none(file_space);
-    H5Sselect_none(memory_space);
-  }
+  const hid_t memory_space = select_rows(file_space, rank, cols, first, count);
   hid_t transfer = H5P_DEFAULT;
 #ifdef H5_HAVE_PARALLEL
   if (parallel_) {
@@ -86,16 +85,25 @@ void H5File::attribute(const std::string& name, double value) {
 
 void H5File::read(const std::string& name, hid_t type, void* data, hsize_t rows,
                   hsize_t cols) const {
+  read_rows(name, type, data, rows, cols, 0, rows);
+}
+
+void H5File::read_rows(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols,
+                       hsize_t first, hsize_t count) const {
   const hid_t set = H5Dopen2(id_, name.c_str(), H5P_DEFAULT);
   if (set < 0) throw RunError(path_ + " has no dataset /" + name);
-  const hid_t space = H5Dget_space(set);
+  const hid_t file_space = H5Dget_space(set);
   hsize_t dims[2] = {0, 0};
-  const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
-  H5Sclose(space);
+  const int rank = H5Sget_simple_extent_dims(file_space, dims, nullptr);
   const bool shape_ok =
       rank == (cols > 1 ? 2 : 1) && dims[0] == rows && (cols <= 1 || dims[1] == cols);
-  const herr_t status =
-      shape_ok ? H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : herr_t(-1);
+  herr_t status = -1;
+  if (shape_ok) {
+    const hid_t memory_space = select_rows(file_space, rank, cols, first, count);
+    status = H5Dread(set, type, memory_space, file_space, H5P_DEFAULT, data);
+    H5Sclose(memory_space);
+  }
+  H5Sclose(file_space);
   H5Dclose(set);
   if (!shape_ok) throw RunError(path_ + ": dataset /" + name + " does not fit this model");
   if (status < 0) throw RunError("cannot read dataset /" + name + " from " + path_);

@@ -1,6 +1,7 @@
 #pragma once
 // A small RAII wrapper over the HDF5 C API for the flat files pdimpact writes and reads: named
-// datasets (1-D or N x k) and scalar attributes on the root group. Every failure is a RunError
+// datasets (1-D or N x k, written and read in blocks of rows, by one rank or by all together
+// with MPI-IO) and scalar attributes on the root group. Every failure is a RunError
 // naming the file and the dataset.
 #include <hdf5.h>
 
@@ -19,13 +20,15 @@ class H5File {
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;
 
-  void dataset(const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols);
   /// A rows x cols dataset of which this rank writes rows [first, first + count) from `data`.
   void dataset_rows(const std::string& name, hid_t type, const void* data, hsize_t rows,
                     hsize_t cols, hsize_t first, hsize_t count);
   void attribute(const std::string& name, double value);
   /// Reads a dataset into `data` (rows x cols elements of `type`); the shape must match.
   void read(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols) const;
+  /// Reads rows [first, first + count) of a rows x cols dataset; the shape must match.
+  void read_rows(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols,
+                 hsize_t first, hsize_t count) const;
   double read_attribute(const std::string& name) const;
   /// Closes the file, reporting a failure (the destructor cannot).
   void close();
