@@ -121,6 +121,12 @@ add_test(NAME mpi_1_vs_2_ranks_stringer_impact
           ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
           ${CMAKE_CURRENT_BINARY_DIR}/ranks_stringer
           --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s")
+# 3 ranks: a rank with two neighbours, cuts not at the middle (oversubscribed on 2 cores).
+set(PDIMPACT_MPIEXEC_3 "${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe --allow-run-as-root")
+add_test(NAME mpi_1_vs_3_ranks_flat_panel_impact
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_flat_3
+          --mpiexec ${PDIMPACT_MPIEXEC_3} --velocity "0 0 -800 ft/s")
 add_test(NAME mpi_bad_launches
   COMMAND ${regression}/check_bad_launches.sh $<TARGET_FILE:pdimpact> "${MPIEXEC_EXECUTABLE}"
           ${regression}/decks ${CMAKE_CURRENT_BINARY_DIR}/bad_launches)

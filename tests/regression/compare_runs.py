@@ -9,10 +9,10 @@ reactions) are reduced in a thread- or rank-dependent order: they agree to 1e-12
 (round-off of a sum of ~1e4 terms). Output is written in global node order on any number of
 ranks, so the files are compared node by node: mesh.h5 and every snapshot dataset bitwise.
 
-usage: compare_runs.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher for 2 ranks>"]
+usage: compare_runs.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher, e.g. mpirun -np 2>"]
                        [--velocity "<impactor velocity>"]
   without --mpiexec: 1 thread against 2 threads;
-  with it: 1 rank against 2 ranks (launcher + pdimpact), 1 thread each;
+  with it: 1 rank against the launcher's ranks (launcher + pdimpact), 1 thread each;
   --velocity: run a copy of the deck with this Impactor/Velocity.
 """
 import csv
@@ -68,7 +68,10 @@ def main():
     if "--velocity" in options:
         deck = with_velocity(deck, options["--velocity"], work)
     if "--mpiexec" in options:
-        runs = {"1 rank": ([exe], 1), "2 ranks": (shlex.split(options["--mpiexec"]) + [exe], 1)}
+        launcher = shlex.split(options["--mpiexec"])
+        ranks = next((launcher[k + 1] for k, a in enumerate(launcher[:-1]) if a in ("-np", "-n")),
+                     "several")
+        runs = {"1 rank": ([exe], 1), f"{ranks} ranks": (launcher + [exe], 1)}
     else:
         runs = {"1 thread": ([exe], 1), "2 threads": ([exe], 2)}
     (a_name, b_name) = runs
