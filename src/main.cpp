@@ -7,6 +7,8 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/driver/ballistic_limit.hpp"
@@ -40,6 +42,14 @@ int plot_ballistic_limit(const std::string& dir) {
   return 0;
 }
 
+/// An error's exit status and message: 1 for a deck, 3 for a run, 4 for anything else.
+std::pair<int, std::string> describe(const std::exception& e) {
+  if (dynamic_cast<const pdimpact::InputError*>(&e)) return {1, std::string("error: ") + e.what()};
+  if (dynamic_cast<const pdimpact::RunError*>(&e))
+    return {3, std::string("run failed: ") + e.what()};
+  return {4, std::string("internal error: ") + e.what()};
+}
+
 /// Runs `work` on every rank; where it throws on some, the lowest such rank prints its error
 /// and every rank returns that error's exit status, so that all ranks end (0: no error).
 template <class Work>
@@ -48,15 +58,8 @@ int on_all_ranks(Work&& work) {
   std::string message;
   try {
     work();
-  } catch (const pdimpact::InputError& e) {
-    code = 1;
-    message = std::string("error: ") + e.what();
-  } catch (const pdimpact::RunError& e) {
-    code = 3;
-    message = std::string("run failed: ") + e.what();
   } catch (const std::exception& e) {
-    code = 4;
-    message = std::string("internal error: ") + e.what();
+    std::tie(code, message) = describe(e);
   }
   const int ranks = pdimpact::comm::size(), rank = pdimpact::comm::rank();
   const int first = pdimpact::comm::min(code ? rank : ranks);
@@ -148,22 +151,17 @@ int main(int argc, char* argv[]) {
   Kokkos::ScopeGuard kokkos(argc, argv);
   // Past set-up, an error may strike one rank while the others wait for it in a collective
   // call: it ends them all (MPI_Abort) after printing.
-  const std::string where = pdimpact::comm::size() > 1
-                                ? " (on MPI rank " + std::to_string(pdimpact::comm::rank()) +
-                                      " of " + std::to_string(pdimpact::comm::size()) + ")"
-                                : "";
-  auto fail = [&](const char* kind, const char* what, int code) {
-    std::cerr << kind << what << where << "\n" << std::flush;
-    pdimpact::comm::abort_all(code);
-    return code;
-  };
   try {
     return run_command(command, argv[2], output_directory, restart, resume);
-  } catch (const pdimpact::InputError& e) {
-    return fail("error: ", e.what(), 1);
-  } catch (const pdimpact::RunError& e) {
-    return fail("run failed: ", e.what(), 3);
   } catch (const std::exception& e) {
-    return fail("internal error: ", e.what(), 4);
+    const auto [code, message] = describe(e);
+    std::cerr << message;
+    if (pdimpact::comm::size() > 1) {
+      std::cerr << " (on MPI rank " << pdimpact::comm::rank() << " of " << pdimpact::comm::size()
+                << ")";
+    }
+    std::cerr << std::endl;
+    pdimpact::comm::abort_all(code);
+    return code;
   }
 }

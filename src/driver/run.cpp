@@ -99,7 +99,7 @@ RunSummary Simulation::run(std::ostream& log) {
     const bool last = step_ == total_steps_;
     if (step_ % output_.history_interval == 0 || last) record();
     if (output_.checkpoint_interval > 0 && step_ % output_.checkpoint_interval == 0 && !last) {
-      // collective: every rank sends its part
+      // collective: every rank writes its block
       timers_.time("output", [&] { write_checkpoint(dir + "/checkpoint.h5"); });
     }
     if (output_.snapshots > 0 && snapshots_due < output_.snapshots &&
@@ -135,8 +135,7 @@ RunSummary Simulation::run(std::ostream& log) {
       KOKKOS_LAMBDA(int i, double& m) { m = damage(i) > m ? damage(i) : m; },
       Kokkos::Max<double>(s.max_damage));
   s.max_damage = comm::max(s.max_damage);
-  const double wall = comm::max(s.wall_seconds);  // the slowest rank's
-  s.wall_seconds = wall;
+  s.wall_seconds = comm::max(s.wall_seconds);  // the slowest rank's
 
   std::ostringstream text;
   text << std::setprecision(10);
