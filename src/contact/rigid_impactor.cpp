@@ -102,7 +102,7 @@ RigidImpactor read_impactor(const input::Section& s, double default_stiffness) {
 void apply_contact(RigidImpactor& imp, const VectorField& y, const VectorField& v,
                    const ScalarField& volume, const VectorField& force, int count,
                    const IndexField& global_id) {
-  // Each contact's force and energy, kept per node so that the total can be summed in global
+  // Each contact's force and depth, kept per node so that the total can be summed in global
   // node order below, whatever the threads and ranks.
   Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> contact("pdimpact::contact", count);
   const ImpactorShape shape = imp.shape;
@@ -132,42 +132,30 @@ void apply_contact(RigidImpactor& imp, const VectorField& y, const VectorField& 
           force(i, d) += f[d] / volume(i);
           contact(i, d) = f[d];
         }
-        contact(i, 3) = 0.5 * k * depth * depth;
+        contact(i, 3) = depth;
         ++touched;
       },
       touching);
-  // The contacts of all ranks as (global id, force, energy), summed in blocks of global ids,
-  // each block in order and the block sums in order.
+  // The contacts of all ranks as (global id, force on the node, depth), summed in global id
+  // order.
   auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), contact);
   auto id = Kokkos::create_mirror_view_and_copy(HostSpace(), global_id);
   std::vector<double> mine;
   mine.reserve(5 * touching);
   for (int i = 0; i < count && touching > 0; ++i) {
-    if (!(host(i, 3) > 0) && host(i, 0) == 0 && host(i, 1) == 0 && host(i, 2) == 0) continue;
+    if (!(host(i, 3) > 0)) continue;
     mine.push_back(id(i));
     for (int q = 0; q < 4; ++q) mine.push_back(host(i, q));
   }
-  std::vector<double> all = comm::size() > 1 ? comm::all_gather(mine) : mine;
-  const std::size_t contacts = all.size() / 5;
-  std::vector<std::size_t> order(contacts);
-  for (std::size_t q = 0; q < contacts; ++q) order[q] = q;
-  std::sort(order.begin(), order.end(), [&](auto p, auto q) { return all[5 * p] < all[5 * q]; });
-  constexpr long long kBlock = 4096;
+  const std::vector<double> all = comm::all_gather(mine);
+  std::vector<std::size_t> order(all.size() / 5);
+  for (std::size_t q = 0; q < order.size(); ++q) order[q] = 5 * q;
+  std::sort(order.begin(), order.end(), [&](auto p, auto q) { return all[p] < all[q]; });
   imp.force = {0, 0, 0};
   imp.contact_energy = 0;
-  double block_sum[4] = {0, 0, 0, 0};
-  for (std::size_t q = 0; q < contacts; ++q) {
-    const double* e = &all[5 * order[q]];
-    for (int d = 0; d < 3; ++d) block_sum[d] -= e[1 + d];
-    block_sum[3] += e[4];
-    const bool block_ends =
-        q + 1 == contacts || static_cast<long long>(all[5 * order[q + 1]]) / kBlock !=
-                                 static_cast<long long>(e[0]) / kBlock;
-    if (block_ends) {
-      for (int d = 0; d < 3; ++d) imp.force[d] += block_sum[d];
-      imp.contact_energy += block_sum[3];
-      for (double& b : block_sum) b = 0;
-    }
+  for (const auto at : order) {
+    for (int d = 0; d < 3; ++d) imp.force[d] -= all[at + 1 + d];
+    imp.contact_energy += 0.5 * k * all[at + 4] * all[at + 4];
   }
 }
 

@@ -59,7 +59,8 @@ std::vector<std::vector<T>> all_to_all(const std::vector<std::vector<T>>& send) 
   }
   std::vector<T> out(send_displs[p - 1] + send_counts[p - 1]);
   std::vector<T> in(recv_displs[p - 1] + recv_counts[p - 1]);
-  for (int q = 0; q < p; ++q) std::copy(send[q].begin(), send[q].end(), &out[send_displs[q]]);
+  for (int q = 0; q < p; ++q)
+    std::copy(send[q].begin(), send[q].end(), out.begin() + send_displs[q]);
   MPI_Alltoallv(out.data(), send_counts.data(), send_displs.data(), type_of<T>(), in.data(),
                 recv_counts.data(), recv_displs.data(), type_of<T>(), MPI_COMM_WORLD);
   std::vector<std::vector<T>> received(p);
