@@ -138,3 +138,10 @@ add_test(NAME mpi_checkpoint_2_ranks_restart_1
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_restart
           --mpiexec ${PDIMPACT_MPIEXEC_2})
+# Containers often forbid the ptrace-based single-copy transfers of Open MPI's shared-memory
+# transport ("Read -1, expected ..."): copy through shared buffers instead (tests only).
+set_tests_properties(mpi_1_vs_2_ranks_pmb mpi_1_vs_2_ranks_laminate_coupon
+  mpi_1_vs_2_ranks_flat_panel_impact mpi_1_vs_2_ranks_stringer_impact
+  mpi_1_vs_3_ranks_flat_panel_impact mpi_bad_launches mpi_v50_series_and_resume
+  mpi_checkpoint_2_ranks_restart_1
+  PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
