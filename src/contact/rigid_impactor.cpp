@@ -104,7 +104,8 @@ void apply_contact(RigidImpactor& imp, const VectorField& y, const VectorField& 
                    const IndexField& global_id) {
   // Each contact's force and depth, kept per node so that the total can be summed in global
   // node order below, whatever the threads and ranks.
-  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> contact("pdimpact::contact", count);
+  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> contact(
+      Kokkos::view_alloc(Kokkos::WithoutInitializing, "pdimpact::contact"), count);
   const ImpactorShape shape = imp.shape;
   const double c[3] = {imp.position[0], imp.position[1], imp.position[2]};
   const double a[3] = {imp.axis[0], imp.axis[1], imp.axis[2]};
@@ -117,6 +118,7 @@ void apply_contact(RigidImpactor& imp, const VectorField& y, const VectorField& 
         const double p[3] = {y(i, 0) - c[0], y(i, 1) - c[1], y(i, 2) - c[2]};
         double n[3];
         const double depth = shape.penetration(p, a, n);
+        contact(i, 3) = 0;  // not touching, unless set below (the array is not zeroed)
         if (depth <= 0) return;
         double f[3] = {k * depth * n[0], k * depth * n[1], k * depth * n[2]};
         if (mu > 0) {

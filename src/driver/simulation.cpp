@@ -224,7 +224,7 @@ void Simulation::distribute() {
   if (ranks == 1) return;
   nodes_ = local_nodes(nodes_, partition_);
   if (lamina_) {
-    lamina_ = local_lamina_model(*lamina_, partition_);
+    lamina_ = local_lamina_model(*lamina_, partition_, nodes_.global_id);
     bonds_ = lamina_->bonds;
   } else {
     bonds_ = local_bonds(bonds_, partition_);

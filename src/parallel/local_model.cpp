@@ -42,12 +42,15 @@ Nodes local_nodes(const Nodes& nodes, const Partition& p) {
   return local;
 }
 
-BondList local_bonds(const BondList& bonds, const Partition& p) {
+namespace {
+
+/// The owned nodes' bonds (`bond_of`: p.global_bonds()) with partners renumbered to local rows.
+BondList local_bonds(const BondList& bonds, const Partition& p,
+                     const std::vector<std::int64_t>& bond_of) {
   const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
   const auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.neighbors);
   std::vector<std::int64_t> local_offsets(p.local_count() + 1, 0);
   std::vector<int> local_neighbors;
-  const std::vector<std::int64_t> bond_of = p.global_bonds();
   local_neighbors.reserve(bond_of.size());
   for (int i = 0; i < p.owned; ++i) {
     const int g = p.local_to_global[i];
@@ -65,19 +68,26 @@ BondList local_bonds(const BondList& bonds, const Partition& p) {
   return local;
 }
 
+}  // namespace
+
+BondList local_bonds(const BondList& bonds, const Partition& p) {
+  return local_bonds(bonds, p, p.global_bonds());
+}
+
 NodeProperties local_properties(const NodeProperties& properties, const Partition& p) {
   return NodeProperties{take_rows(properties.density, p.local_to_global),
                         take_rows(properties.stiffness, p.local_to_global),
                         take_rows(properties.critical_stretch, p.local_to_global)};
 }
 
-LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p) {
+LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
+                               const IndexField& global_id) {
   const auto& rows = p.local_to_global;
-  LaminaModel m = model;
-  m.bonds = local_bonds(model.bonds, p);
-  m.owned = p.owned;
-  m.global_id = to_device(rows, "pdimpact::lamina_global_id");
   const std::vector<std::int64_t> bond_of = p.global_bonds();
+  LaminaModel m = model;
+  m.bonds = local_bonds(model.bonds, p, bond_of);
+  m.owned = p.owned;
+  m.global_id = global_id;
   m.family = take_rows(model.family, bond_of);
   m.micromodulus = take_rows(model.micromodulus, bond_of);
   m.limit_tension = take_rows(model.limit_tension, bond_of);

@@ -14,7 +14,9 @@ namespace pdimpact {
 Nodes local_nodes(const Nodes& nodes, const Partition& p);
 BondList local_bonds(const BondList& bonds, const Partition& p);
 NodeProperties local_properties(const NodeProperties& properties, const Partition& p);
-LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p);
+/// `global_id`: the local nodes' global ids (local_nodes(...).global_id).
+LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
+                               const IndexField& global_id);
 NodeSet local_node_set(const NodeSet& set, const Partition& p);
 
 }  // namespace pdimpact
