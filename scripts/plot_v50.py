@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plots of a `pdimpact v50` series: residual against impact velocity with the Lambert-Jonas fit,
-the impactor's velocity history per shot, a top-view damage map per shot and an energy balance
-per shot.
+P(perforation) against impact velocity with the probit fit and its 95 % band, the impactor's
+velocity history per shot, a top-view damage map per shot and an energy balance per shot.
 
 usage: plot_v50.py <v50 directory>
 """
@@ -41,14 +41,15 @@ def shot_history(directory, shot):
 
 def residual_plot(directory, shots, limit):
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for outcome, marker in (("perforation", "o"), ("rebound", "s"), ("embedded", "^")):
+    for outcome, marker in (("perforation", "o"), ("rebound", "s"), ("embedded", "^"),
+                            ("missed", "x"), ("undecided", "+")):
         sel = [s for s in shots if s["outcome"] == outcome]
         if sel:
             ax.plot([float(s["impact_velocity_ft_s"]) for s in sel],
                     [float(s["residual_velocity_m_s"]) / FT for s in sel], marker, label=outcome)
     a, vbl = float(limit["lambert_jonas_a"]), float(limit["lambert_jonas_vbl_m_s"])
     speeds = np.array([float(s["impact_velocity_m_s"]) for s in shots])
-    if a > 0 and vbl > 0:
+    if limit.get("lambert_jonas") == "fitted" and a > 0:
         v = np.linspace(vbl, speeds.max() * 1.05, 200)
         ax.plot(v / FT, a * np.sqrt(np.maximum(v**2 - vbl**2, 0)) / FT, "k-",
                 label=f"Lambert-Jonas, v_bl = {vbl / FT:.0f} ft/s")
@@ -60,6 +61,34 @@ def residual_plot(directory, shots, limit):
     ax.set_ylabel("residual velocity [ft/s] (< 0: rebound)")
     ax.legend(fontsize=8)
     save(fig, directory, "v50_residual.png")
+
+
+def probit_plot(directory, shots, limit):
+    """Outcomes (1 perforation, 0 rebound or embedded) and the fitted P(perforation) with band."""
+    path = os.path.join(directory, "v50_probit.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        curve = list(csv.DictReader(f))
+    v = np.array([float(r["speed_m_s"]) for r in curve]) / FT
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.fill_between(v, [float(r["low"]) for r in curve], [float(r["high"]) for r in curve],
+                    color="tab:blue", alpha=0.2, label="95 % band (profile likelihood)")
+    ax.plot(v, [float(r["probability"]) for r in curve], "tab:blue", label="probit fit")
+    for outcome, y, marker in (("perforation", 1, "o"), ("rebound", 0, "s"), ("embedded", 0, "^")):
+        sel = [float(s["impact_velocity_ft_s"]) for s in shots if s["outcome"] == outcome]
+        if sel:
+            ax.plot(sel, [y] * len(sel), marker, mfc="none", label=outcome)
+    v50 = float(limit["v50_m_s"]) / FT
+    low, high = limit["v50_low_m_s"], limit["v50_high_m_s"]
+    interval = ", ".join("unbounded" if x == "unbounded" else f"{float(x) / FT:.0f}"
+                         for x in (low, high))
+    ax.axvline(v50, color="tab:red", ls="--", label=f"V50 = {v50:.0f} ft/s [{interval}]")
+    ax.set_xlabel("impact velocity [ft/s]")
+    ax.set_ylabel("P(perforation)")
+    ax.set_ylim(-0.05, 1.05)
+    ax.legend(fontsize=8)
+    save(fig, directory, "v50_probit.png")
 
 
 def history_plot(directory, shots):
@@ -155,6 +184,7 @@ def main():
         shots = list(csv.DictReader(f))
     limit = read_key_values(os.path.join(directory, "v50.txt"))
     residual_plot(directory, shots, limit)
+    probit_plot(directory, shots, limit)
     history_plot(directory, shots)
     damage_maps(directory, shots)
     energy_plots(directory, shots)

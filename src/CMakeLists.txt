@@ -10,6 +10,7 @@ add_library(pdimpact_core
   material/pmb.cpp
   material/pmb_properties.cpp
   material/laminate.cpp
+  material/strength_scatter.cpp
   material/lamina.cpp
   material/laminate_definition.cpp
   material/lamina_calibration.cpp
@@ -19,6 +20,7 @@ add_library(pdimpact_core
   solver/viscous_step.cpp
   solver/lamina_damage.cpp
   contact/rigid_impactor.cpp
+  contact/impactor_path.cpp
   contact/shot_outcome.cpp
   contact/short_range_forces.cpp
   solver/boundary_conditions.cpp
@@ -30,10 +32,12 @@ add_library(pdimpact_core
   driver/deck_schema.cpp
   driver/simulation.cpp
   driver/run.cpp
+  driver/probit_fit.cpp
   driver/progress.cpp
   driver/check_report.cpp
   driver/checkpoint.cpp
   driver/ballistic_limit.cpp
+  driver/shot_table.cpp
   parallel/comm.cpp
   parallel/decomposition.cpp
   parallel/halo.cpp

@@ -30,6 +30,7 @@ const char* kUsage =
     "                   Interval); write the output elsewhere (--output)\n"
     "  --resume         v50: take the shots an interrupted series left in the output\n"
     "                   directory's shots.csv instead of running them again\n"
+    "  --groups K       v50 under MPI: K groups of ranks run the ensemble's shots at once\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
 /// Plots of a V50 series with the post-processing script, when Python with matplotlib is there.
@@ -73,7 +74,8 @@ int on_all_ranks(Work&& work) {
 }
 
 int run_command(const std::string& command, const std::string& deck_file,
-                const std::string& output_directory, const std::string& restart, bool resume) {
+                const std::string& output_directory, const std::string& restart, bool resume,
+                int groups) {
   std::ostream quiet(nullptr);  // ranks other than 0 print nothing
   std::ostream& out = pdimpact::comm::root() ? std::cout : quiet;
   std::optional<pdimpact::input::Deck> deck;
@@ -88,7 +90,7 @@ int run_command(const std::string& command, const std::string& deck_file,
       dir = deck_file.substr(deck_file.find_last_of('/') + 1);
       dir = dir.substr(0, dir.rfind('.')) + "_v50";
     }
-    pdimpact::run_ballistic_limit(*deck, dir, out, resume);
+    pdimpact::run_ballistic_limit(*deck, dir, out, resume, groups);
     return pdimpact::comm::root() ? plot_ballistic_limit(dir) : 0;
   }
   std::optional<pdimpact::Simulation> simulation;
@@ -131,6 +133,7 @@ int main(int argc, char* argv[]) {
   }
   std::string output_directory, restart;
   bool resume = false;
+  int groups = 1;
   for (int a = 3; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
       output_directory = argv[++a];
@@ -138,6 +141,16 @@ int main(int argc, char* argv[]) {
       restart = argv[++a];
     } else if (!std::strcmp(argv[a], "--resume") && command == "v50") {
       resume = true;
+    } else if (!std::strcmp(argv[a], "--groups") && command == "v50") {
+      char* end = nullptr;
+      const long k = a + 1 < argc ? std::strtol(argv[a + 1], &end, 10) : 0;
+      if (a + 1 >= argc || *end != '\0' || k < 1 || k > 1 << 20) {
+        std::cerr << "pdimpact v50 --groups: give a whole number of groups of MPI ranks, at "
+                     "least 1\n";
+        return 2;
+      }
+      groups = static_cast<int>(k);
+      ++a;
     } else if (std::strncmp(argv[a], "--kokkos", 8) != 0) {
       std::cerr << "pdimpact " << command << ": unknown option '" << argv[a] << "'\n" << kUsage;
       return 2;
@@ -152,7 +165,7 @@ int main(int argc, char* argv[]) {
   // Past set-up, an error may strike one rank while the others wait for it in a collective
   // call: it ends them all (MPI_Abort) after printing.
   try {
-    return run_command(command, argv[2], output_directory, restart, resume);
+    return run_command(command, argv[2], output_directory, restart, resume, groups);
   } catch (const std::exception& e) {
     const auto [code, message] = describe(e);
     std::cerr << message;

@@ -20,6 +20,7 @@ add_executable(pdimpact_unit_tests
   unit/test_partition.cpp
   unit/test_damaged_frames.cpp
   unit/test_rate_term.cpp
+  unit/test_probit_fit.cpp
   unit/test_interply_cohesive.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
@@ -43,6 +44,9 @@ add_test(NAME cli_impact_outcomes_and_v50
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/impact_check
           10 120 --series)
+add_test(NAME cli_shot_outcome_rules
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_shot_rules.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/v50_tiny.xml ${CMAKE_CURRENT_BINARY_DIR}/shot_rules)
 add_test(NAME cli_impact_outcomes_laminate
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
@@ -149,6 +153,10 @@ add_test(NAME mpi_v50_series_and_resume
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_v50
           10 120 --series --mpiexec ${PDIMPACT_MPIEXEC_2})
+add_test(NAME mpi_v50_ensemble_groups_and_resume
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_v50_ensemble.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/v50_tiny.xml ${CMAKE_CURRENT_BINARY_DIR}/v50_ensemble
+          --mpiexec ${PDIMPACT_MPIEXEC_2})
 add_test(NAME mpi_checkpoint_2_ranks_restart_1
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_restart
@@ -158,5 +166,5 @@ add_test(NAME mpi_checkpoint_2_ranks_restart_1
 set_tests_properties(mpi_1_vs_2_ranks_pmb mpi_1_vs_2_ranks_laminate_coupon
   mpi_1_vs_2_ranks_flat_panel_impact mpi_1_vs_2_ranks_stringer_impact
   mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_bad_launches mpi_v50_series_and_resume
-  mpi_checkpoint_2_ranks_restart_1
+  mpi_v50_ensemble_groups_and_resume mpi_checkpoint_2_ranks_restart_1
   PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -14,10 +14,23 @@ std::string to_string(Outcome o) {
       return "rebound";
     case Outcome::Embedded:
       return "embedded";
+    case Outcome::Missed:
+      return "missed";
     case Outcome::Undecided:
       break;
   }
   return "undecided";
+}
+
+bool outcome_from_string(const std::string& name, Outcome& outcome) {
+  for (Outcome o : {Outcome::Undecided, Outcome::Perforation, Outcome::Rebound, Outcome::Embedded,
+                    Outcome::Missed}) {
+    if (name == to_string(o)) {
+      outcome = o;
+      return true;
+    }
+  }
+  return false;
 }
 
 namespace {
@@ -27,8 +40,8 @@ double along(const std::array<double, 3>& v, const std::array<double, 3>& axis) 
 }  // namespace
 
 ShotTracker::ShotTracker(const RigidImpactor& imp, const VectorField& x, double clearance,
-                         bool rebound_at_reversal)
-    : rebound_at_reversal_(rebound_at_reversal) {
+                         bool rebound_at_reversal, double rest_fraction)
+    : rebound_at_reversal_(rebound_at_reversal), rest_fraction_(rest_fraction) {
   impact_speed_ = along(imp.velocity, imp.axis);
   const double a0 = imp.axis[0], a1 = imp.axis[1], a2 = imp.axis[2];
   double far = -1e300;
@@ -54,13 +67,22 @@ double ShotTracker::residual_velocity(const RigidImpactor& imp) const {
   return along(imp.velocity, imp.axis);
 }
 
+double ShotTracker::distance_to_exit(const RigidImpactor& imp) const {
+  return far_face_ - (along(imp.position, imp.axis) - rear_offset_);
+}
+
 Outcome ShotTracker::decide(const RigidImpactor& imp, bool final) const {
   const double speed = residual_velocity(imp);
-  if (speed > 0 && along(imp.position, imp.axis) - rear_offset_ > far_face_) {
-    return Outcome::Perforation;
+  if (speed > 0 && distance_to_exit(imp) < 0) {
+    return touched() ? Outcome::Perforation : Outcome::Missed;
   }
-  if (speed < 0 && (imp.contact_energy == 0 || rebound_at_reversal_)) return Outcome::Rebound;
-  return final ? Outcome::Embedded : Outcome::Undecided;
+  if (speed < 0 && (imp.contact_energy == 0 || rebound_at_reversal_)) {
+    return touched() ? Outcome::Rebound : Outcome::Missed;
+  }
+  if (final && touched() && std::fabs(speed) <= rest_fraction_ * impact_speed_) {
+    return Outcome::Embedded;
+  }
+  return Outcome::Undecided;
 }
 
 }  // namespace pdimpact

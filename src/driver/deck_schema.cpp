@@ -10,6 +10,7 @@
 #include "pdimpact/material/lamina.hpp"
 #include "pdimpact/material/laminate_definition.hpp"
 #include "pdimpact/material/pmb.hpp"
+#include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
 
 namespace pdimpact {
@@ -61,7 +62,19 @@ input::SchemaPtr solver_schema() {
                "the residual velocity is then the backward speed at that moment, below the "
                "final one. For V50 series on compliant panels, whose spring-back takes "
                "milliseconds",
-               false);
+               false)
+      .quantity("Maximum Extension", units::kTime,
+                "With an impactor: a shot still undecided at End Time (moving through the "
+                "target, or free of it but not yet past its far face) runs on in steps of End "
+                "Time / 2 until it is decided or has run this much longer; by default End Time "
+                "x 3. A shot undecided after that is reported as undecided. Runs given by "
+                "Number of Steps, or with Stop When Decided false, are not extended",
+                "", non_negative())
+      .real("Rest Speed Fraction",
+            "With an impactor: at the end of a run it is embedded (at rest in the target) when "
+            "its speed along the flight axis is at most this fraction of the impact speed "
+            "(0.05: below 0.25 % of its kinetic energy)",
+            "0.05", above_zero_at_most(1.0));
   return s;
 }
 
@@ -149,6 +162,7 @@ input::SchemaPtr deck_schema() {
                                               boundary_condition_schema()))
       .optional_sublist("Impactor", impactor_schema())
       .optional_sublist("Short-Range Forces", short_range_schema())
+      .optional_sublist("Strength Scatter", strength_scatter_schema())
       .optional_sublist("Ballistic Limit", ballistic_limit_schema())
       .sublist("Solver", solver_schema())
       .sublist("Output", output_schema());

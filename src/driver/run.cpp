@@ -1,6 +1,7 @@
 // The time loop with its output: fields, histories, summary, progress.
 #include <Kokkos_Core.hpp>
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <optional>
 #include <ostream>
@@ -16,6 +17,28 @@
 #include "pdimpact/solver/lamina_damage.hpp"
 
 namespace pdimpact {
+
+std::string Simulation::shot_state() const {
+  std::ostringstream os;
+  os << "moving " << (shot_->residual_velocity(*impactor_) >= 0 ? "forward" : "backward") << " at "
+     << units::format(std::fabs(shot_->residual_velocity(*impactor_)), units::kVelocity) << ", "
+     << (impactor_->contact_energy > 0 ? "in contact with the target"
+         : shot_->touched()            ? "free of the target"
+                                       : "not yet at the target")
+     << ", its rear " << units::format(shot_->distance_to_exit(*impactor_), units::kLength)
+     << " before the exit plane";
+  return os.str();
+}
+
+bool Simulation::extend_undecided_shot(std::ostream* log) {
+  if (!shot_ || total_steps_ >= max_steps_) return false;
+  total_steps_ = std::min(max_steps_, total_steps_ + extension_chunk_);
+  if (log) {
+    *log << "shot undecided at t = " << units::format(time_, units::kTime) << " (" << shot_state()
+         << "): running on to t = " << units::format(total_steps_ * dt_, units::kTime) << std::endl;
+  }
+  return true;
+}
 
 RunSummary Simulation::run(std::ostream& log) {
   // Every rank runs the loop and writes its block of each snapshot (parallel HDF5, global node
@@ -82,13 +105,25 @@ RunSummary Simulation::run(std::ostream& log) {
     ++snapshots_due;  // a restarted run keeps the schedule of the run it continues
   }
   Outcome outcome = Outcome::Undecided;
-  if (output_.snapshots > 0) snapshot();
+  // A restarted run that had been extended goes on to the same extended end.
+  while (shot_ && step_ > total_steps_ && extend_undecided_shot(nullptr)) {
+  }
+  bool extended = total_steps_ > end_steps_ && shot_;
+  long snapshot_step = -1;
+  if (output_.snapshots > 0) {
+    snapshot();
+    snapshot_step = step_;
+  }
   record();
   while (step_ < total_steps_) {
     step();
     if (shot_) {
       shot_->update(*impactor_);
       outcome = shot_->decide(*impactor_, step_ == total_steps_);
+      if (outcome == Outcome::Undecided && step_ == total_steps_ && extend_undecided_shot(&log)) {
+        extended = true;
+        progress.set_total(total_steps_);
+      }
       if (outcome != Outcome::Undecided && output_.stop_when_decided) {
         log << "shot decided at t = " << units::format(time_, units::kTime) << ": "
             << to_string(outcome) << std::endl;
@@ -108,8 +143,18 @@ RunSummary Simulation::run(std::ostream& log) {
         ++snapshots_due;
       }
       snapshot();
+      snapshot_step = step_;
+    }
+    if (last && extended && output_.snapshots > 0 && snapshot_step != step_) {
+      snapshot();  // the schedule was laid out for End Time: the extended end gets its own
+      snapshot_step = step_;
     }
     progress.update(step_, time_, last);
+  }
+  if (shot_ && outcome == Outcome::Undecided) {
+    log << "warning: the shot is undecided at t = " << units::format(time_, units::kTime) << " ("
+        << shot_state() << "); it does not count for a ballistic limit. Raise End Time or "
+        << "Solver/Maximum Extension" << std::endl;
   }
   if (writer) history->finish();
   const std::int64_t halo_doubles = comm::sum(partition_.halo.doubles_sent());
@@ -123,7 +168,7 @@ RunSummary Simulation::run(std::ostream& log) {
   s.strain_energy = strain_energy();
   s.broken_bonds = broken_bonds();
   if (shot_) {
-    s.outcome = outcome == Outcome::Undecided ? shot_->decide(*impactor_, true) : outcome;
+    s.outcome = outcome;
     s.impact_velocity = shot_->impact_speed();
     s.residual_velocity = shot_->residual_velocity(*impactor_);
     s.absorbed_energy = initial_impactor_energy_ - impactor_->kinetic_energy();

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pdimpact/contact/impactor_path.hpp"
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/local_model.hpp"
 #include "pdimpact/solver/integrator.hpp"
@@ -117,6 +119,15 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
       }
     }
   }
+  if (root.has_sublist("Strength Scatter")) {
+    const StrengthScatter scatter = read_strength_scatter(root.sublist("Strength Scatter"));
+    if (lamina_) {
+      scatter_failure_strains(*lamina_, nodes_.global_id, nodes_.count, scatter);
+    } else {
+      scatter_critical_stretch(properties_.critical_stretch, nodes_.global_id, nodes_.count,
+                               scatter);
+    }
+  }
   distribute();
 
   const input::Section out = root.sublist("Output");
@@ -214,9 +225,35 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
   apply_constraints(0.0);
   compute_forces();
   if (impactor_) {
-    shot_.emplace(*impactor_, nodes_.x, grid_spacing_,
-                  root.sublist("Solver").boolean("Rebound At Reversal"));
+    check_impactor_path(root.sublist("Impactor"));
+    shot_.emplace(*impactor_, nodes_.x, grid_spacing_, solver.boolean("Rebound At Reversal"),
+                  solver.real("Rest Speed Fraction"));
     initial_impactor_energy_ = impactor_->kinetic_energy();
+    end_steps_ = total_steps_;
+    extension_chunk_ = std::max(1L, total_steps_ / 2);
+    // A run of a fixed length (Number of Steps, or Stop When Decided false) is not extended.
+    const double extension = !has_end || !output_.stop_when_decided ? 0.0
+                             : solver.has("Maximum Extension")
+                                 ? solver.quantity("Maximum Extension", units::kTime)
+                                 : 3 * total_steps_ * dt_;
+    max_steps_ = total_steps_ + static_cast<long>(std::ceil(extension / dt_ - 1e-9));
+  }
+}
+
+void Simulation::check_impactor_path(const input::Section& impactor) const {
+  const ImpactorPath path = survey_impactor_path(*impactor_, nodes_.x, nodes_.owned);
+  if (path.nodes_inside > 0) {
+    impactor.fail(
+        "Position",
+        "the impactor overlaps the target at t = 0: " + std::to_string(path.nodes_inside) +
+            " nodes lie inside it, the deepest by " + units::format(path.deepest, units::kLength) +
+            "; move it back from the target");
+  }
+  if (path.nodes_ahead == 0) {
+    impactor.fail("Velocity", "the impactor misses the target: no node lies in the " +
+                                  units::format(path.sweep_radius, units::kLength) +
+                                  " radius tube it sweeps from its Position along its Velocity; "
+                                  "aim it at the target");
   }
 }
 

@@ -163,8 +163,8 @@ Deck Deck::validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::strin
   return Deck(list, file);
 }
 
-Deck Deck::with_value(const std::string& path, const std::string& value,
-                      const Schema& schema) const {
+template <class T>
+Deck Deck::with(const std::string& path, const T& value, const Schema& schema) const {
   auto copy = Teuchos::rcp(new Teuchos::ParameterList(*list_));
   Teuchos::ParameterList* list = copy.get();
   std::string rest = path;
@@ -174,6 +174,15 @@ Deck Deck::with_value(const std::string& path, const std::string& value,
   }
   list->set(rest, value);
   return validated(copy, file_, schema);
+}
+
+Deck Deck::with_value(const std::string& path, const std::string& value,
+                      const Schema& schema) const {
+  return with(path, value, schema);
+}
+
+Deck Deck::with_integer(const std::string& path, int value, const Schema& schema) const {
+  return with(path, value, schema);
 }
 
 std::string Deck::to_xml() const {

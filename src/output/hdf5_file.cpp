@@ -2,6 +2,7 @@
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/mpi_communicator.hpp"
 
 namespace pdimpact::output {
 namespace {
@@ -29,7 +30,7 @@ H5File::H5File(const std::string& path, Mode mode, bool shared)
   if (parallel_) {
 #ifdef H5_HAVE_PARALLEL
     access = H5Pcreate(H5P_FILE_ACCESS);
-    H5Pset_fapl_mpio(access, MPI_COMM_WORLD, MPI_INFO_NULL);
+    H5Pset_fapl_mpio(access, comm::communicator(), MPI_INFO_NULL);
 #else
     throw RunError("cannot write " + path +
                    " from several MPI ranks: this build's HDF5 is serial (build against "

@@ -1,6 +1,6 @@
 #include "pdimpact/parallel/halo.hpp"
 
-#include <mpi.h>
+#include "pdimpact/parallel/mpi_communicator.hpp"
 
 namespace pdimpact {
 
@@ -14,7 +14,7 @@ void Halo::exchange(double* data, int components) const {
   for (const auto& n : neighbors_) {
     requests.emplace_back();
     MPI_Irecv(data + static_cast<std::size_t>(n.receive_begin) * components,
-              n.receive_count * components, MPI_DOUBLE, n.rank, 0, MPI_COMM_WORLD,
+              n.receive_count * components, MPI_DOUBLE, n.rank, 0, comm::communicator(),
               &requests.back());
   }
   std::size_t at = 0;
@@ -26,7 +26,7 @@ void Halo::exchange(double* data, int components) const {
     }
     const int count = static_cast<int>(n.send.size()) * components;
     requests.emplace_back();
-    MPI_Isend(out, count, MPI_DOUBLE, n.rank, 0, MPI_COMM_WORLD, &requests.back());
+    MPI_Isend(out, count, MPI_DOUBLE, n.rank, 0, comm::communicator(), &requests.back());
     at += n.send.size() * components;
     doubles_sent_ += count;
   }

@@ -83,22 +83,107 @@ TEST(Impactor, ShapesPenetrationDepths) {
   EXPECT_NEAR(flat.penetration(fillet, axis, n), 0.2 - std::sqrt(0.05 * 0.05 + 0.1 * 0.1), 1e-14);
 }
 
-TEST(BallisticLimit, LambertJonasFitRecoversItsCurve) {
-  // Residual velocities on v_r = 0.8 sqrt(v^2 - 300^2), bracketed by a stop at 290 m/s.
+// A 1 cm sphere flying along -z at a target whose nodes span z in [-1, 0] mm: the far face
+// along the axis is at z = -1 mm, the exit plane one clearance (1 mm) beyond it.
+struct TrackerCase {
+  RigidImpactor ball;
+  VectorField x{"x", 2};
+  TrackerCase() {
+    ball.shape.radius = 0.005;
+    ball.mass = 1;
+    ball.axis = {0, 0, -1};
+    ball.velocity = {0, 0, -100};
+    ball.position = {0, 0, 0.01};
+    auto h = Kokkos::create_mirror_view(x);
+    h(0, 2) = 0;
+    h(1, 2) = -0.001;
+    Kokkos::deep_copy(x, h);
+  }
+};
+
+TEST(ShotOutcome, EmbeddedOnlyAtRestAfterContactAndMissedWithoutContact) {
+  TrackerCase c;
+  ShotTracker tracker(c.ball, c.x, 0.001, false, 0.05);
+  c.ball.position = {0, 0, -0.004};  // rear at z = 1 mm, 3 mm before the exit plane
+  c.ball.velocity = {0, 0, -9};      // forward, free of the target
+  EXPECT_EQ(tracker.decide(c.ball, true), Outcome::Undecided);  // not yet touched
+  c.ball.force = {0, 0, 10};
+  tracker.update(c.ball);  // it touched the target
+  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Undecided);
+  // Still moving forward at 9 % of its impact speed at the end: undecided, not embedded.
+  EXPECT_EQ(tracker.decide(c.ball, true), Outcome::Undecided);
+  c.ball.velocity = {0, 0, -4};  // 4 %: at rest in the target
+  EXPECT_EQ(tracker.decide(c.ball, true), Outcome::Embedded);
+  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Undecided);  // only at the end
+  c.ball.position = {0, 0, -0.008};                              // rear past the exit plane
+  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Perforation);
+  c.ball.velocity = {0, 0, 4};  // backwards, no contact: a rebound
+  c.ball.position = {0, 0, 0.01};
+  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Rebound);
+
+  TrackerCase untouched;
+  ShotTracker never(untouched.ball, untouched.x, 0.001, false, 0.05);
+  untouched.ball.position = {0, 0, -0.008};
+  EXPECT_EQ(never.decide(untouched.ball, false), Outcome::Missed);
+  untouched.ball.velocity = {0, 0, 4};
+  EXPECT_EQ(never.decide(untouched.ball, false), Outcome::Missed);
+}
+
+/// Shots at `speeds` with residual velocities on v_r = 0.8 sqrt(v^2 - 300^2) above 300 m/s.
+BallisticLimit lambert_jonas_shots(std::initializer_list<double> speeds) {
   BallisticLimit r;
-  for (double v : {290.0, 310.0, 350.0, 420.0}) {
+  for (double v : speeds) {
     Shot s;
     s.impact_velocity = v;
     s.outcome = v > 300 ? Outcome::Perforation : Outcome::Rebound;
     s.residual_velocity = v > 300 ? 0.8 * std::sqrt(v * v - 300.0 * 300.0) : -5;
     r.shots.push_back(s);
   }
+  return r;
+}
+
+TEST(BallisticLimit, LambertJonasFitRecoversItsCurve) {
+  // Bracketed by a stop at 290 m/s.
+  BallisticLimit r = lambert_jonas_shots({290.0, 310.0, 350.0, 420.0});
   r.highest_stopped = 290;
   r.lowest_perforated = 310;
   fit_lambert_jonas(r);
   ASSERT_TRUE(r.fitted);
-  EXPECT_NEAR(r.fit_vbl, 300, 0.01);  // the search grid is 0.01 m/s
+  EXPECT_NEAR(r.fit_vbl, 300, 0.01);  // the fine search grid is 1.6e-4 m/s
   EXPECT_NEAR(r.fit_a, 0.8, 1e-3);
+}
+
+TEST(BallisticLimit, LambertJonasNeedsThreePerforatingShots) {
+  BallisticLimit r = lambert_jonas_shots({290.0, 350.0, 420.0});
+  r.highest_stopped = 290;
+  r.lowest_perforated = 350;
+  fit_lambert_jonas(r);
+  EXPECT_FALSE(r.fitted);
+  EXPECT_EQ(r.fit_vbl, 0);
+}
+
+TEST(BallisticLimit, MilStdMeanOfThePartialAndCompletePenetrationsWithinTheSpread) {
+  std::vector<Shot> shots;
+  auto add = [&](double v, Outcome o) {
+    shots.emplace_back();
+    shots.back().impact_velocity = v;
+    shots.back().outcome = o;
+  };
+  add(100, Outcome::Rebound);
+  add(104, Outcome::Embedded);
+  add(108, Outcome::Perforation);
+  add(106, Outcome::Rebound);
+  add(112, Outcome::Perforation);
+  add(130, Outcome::Perforation);
+  add(200, Outcome::Missed);  // neither partial nor complete
+  const MilStdEstimate two = mil_std_estimate(shots, 2, 10);
+  ASSERT_TRUE(two.determined);  // 104, 106 and 108, 112: spread 8
+  EXPECT_DOUBLE_EQ(two.v50, (104 + 106 + 108 + 112) / 4.0);
+  EXPECT_DOUBLE_EQ(two.spread, 8);
+  const MilStdEstimate three = mil_std_estimate(shots, 3, 10);
+  EXPECT_FALSE(three.determined);  // 100 ... 130: spread 30
+  EXPECT_DOUBLE_EQ(three.spread, 30);
+  EXPECT_FALSE(mil_std_estimate(shots, 4, 100).determined);  // only three partials
 }
 
 }  // namespace

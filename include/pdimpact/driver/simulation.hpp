@@ -129,6 +129,13 @@ class Simulation {
   /// 1 for each free velocity component of the owned nodes, 0 where a condition holds it.
   VectorField free_components() const;
   std::vector<double> history_row() const;
+  /// Refuses an impactor that overlaps the target at t = 0 or whose path misses it.
+  void check_impactor_path(const input::Section& impactor) const;
+  /// Moves the end of an undecided shot by a chunk, up to Maximum Extension; false when there
+  /// is no extension left. Says so on `log` unless it is null.
+  bool extend_undecided_shot(std::ostream* log);
+  /// The impactor's speed, contact and distance to the exit plane, in words.
+  std::string shot_state() const;
   std::vector<std::string> history_columns() const;
 
   std::string file_;
@@ -161,6 +168,9 @@ class Simulation {
   double safety_factor_ = 0.8;
   double dt_ = 0;
   long total_steps_ = 0;
+  long end_steps_ = 0;        // the steps to End Time (with an impactor)
+  long extension_chunk_ = 0;  // steps added at a time to an undecided shot
+  long max_steps_ = 0;        // End Time plus the Maximum Extension, in steps
   long step_ = 0;
   double time_ = 0;
   PhaseTimer timers_;

@@ -68,10 +68,14 @@ class Deck {
   /// A copy with the string parameter at `path` ("Impactor/Velocity") set to `value`,
   /// validated again.
   Deck with_value(const std::string& path, const std::string& value, const Schema& schema) const;
+  /// The same for an int parameter.
+  Deck with_integer(const std::string& path, int value, const Schema& schema) const;
 
  private:
   Deck(Teuchos::RCP<Teuchos::ParameterList> list, std::string file)
       : list_(std::move(list)), file_(std::move(file)) {}
+  template <class T>
+  Deck with(const std::string& path, const T& value, const Schema& schema) const;
   static Deck validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::string& file,
                         const Schema& schema);
   Teuchos::RCP<Teuchos::ParameterList> list_;

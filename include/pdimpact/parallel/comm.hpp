@@ -1,7 +1,9 @@
 #pragma once
-// The few MPI operations pdimpact uses, over MPI_COMM_WORLD. Without MPI_Init (unit tests that
-// never start MPI) every call behaves as on one rank. All calls except rank() and size() are
-// collective: every rank must make them in the same order.
+// The few MPI operations pdimpact uses, over MPI_COMM_WORLD, or over this rank's group while a
+// GroupScope lives (`pdimpact v50 --groups`: groups run different shots at once). Without
+// MPI_Init (unit tests that never start MPI) every call behaves as on one rank. All calls
+// except the rank and size queries are collective: every rank (of the group) must make them in
+// the same order.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,6 +33,25 @@ std::vector<std::vector<std::int64_t>> exchange(const std::vector<std::vector<st
 
 /// Rank `from`'s text on every rank.
 std::string broadcast(const std::string& text, int from);
+
+/// Rank and size among all ranks, whatever group is current.
+int world_rank();
+int world_size();
+
+/// Splits all ranks into `groups` groups of consecutive ranks; while the scope lives every call
+/// above (and halo exchanges and parallel HDF5 files) works within this rank's group.
+/// Collective over all ranks; `groups` at most world_size().
+class GroupScope {
+ public:
+  explicit GroupScope(int groups);
+  ~GroupScope();
+  GroupScope(const GroupScope&) = delete;
+  GroupScope& operator=(const GroupScope&) = delete;
+  int group() const { return group_; }
+
+ private:
+  int group_ = 0;
+};
 
 /// Ends every rank at once with `code` (MPI_Abort): for errors only some ranks saw while others
 /// may be waiting in a collective call. Returns on one rank without MPI.

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Issue 13 shot outcome rules on the tiny impact deck (tests/regression/decks/v50_tiny.xml):
+- a shot that has made its hole and flies on free of the target at End Time, not yet past it,
+  is extended and ends a perforation (before, it was reported "embedded" with its residual
+  speed); with no extension allowed it is "undecided", with a warning, not "embedded";
+- an impactor that overlaps the target at t = 0, or whose path misses the target (aimed past
+  it, flying away from it, or sideways above it), is refused by `check` with exit status 1 and
+  a message naming the parameter.
+
+usage: check_shot_rules.py <pdimpact> <deck> <work directory>
+"""
+import os
+import subprocess
+import sys
+
+
+def summary(path):
+    with open(path) as f:
+        return dict(line.split(": ", 1) for line in f.read().splitlines())
+
+
+def variant(text, work, name, replacements):
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new)
+    path = os.path.join(work, name + ".xml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def main():
+    exe, deck, work = sys.argv[1:4]
+    os.makedirs(work, exist_ok=True)
+    text = open(deck).read()
+    env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="false")
+    speed = ('name="Velocity" type="string" value="0 0 -40 m/s"',
+             'name="Velocity" type="string" value="0 0 -30 m/s"')
+    extension = ('name="Maximum Extension" type="string" value="5 ms"',
+                 'name="Maximum Extension" type="string" value="0 s"')
+    # At 30 m/s the ball leaves the hole at about 10.8 m/s and is still 0.4 mm short of the
+    # exit plane at End Time (0.5 ms).
+    for name, replacements, expected in (("free_flight", [speed], "perforation"),
+                                         ("no_extension", [speed, extension], "undecided")):
+        out = os.path.join(work, name)
+        log = subprocess.run([exe, "run", variant(text, work, name, replacements), "--output", out],
+                             env=env, capture_output=True, text=True, timeout=300)
+        assert log.returncode == 0, log.stderr
+        s = summary(os.path.join(out, "summary.txt"))
+        assert s["outcome"] == expected, (name, s["outcome"], log.stdout[-2000:])
+        assert "shot undecided at t = 0.000500" in log.stdout or expected == "undecided", log.stdout
+        assert ("warning: the shot is undecided" in log.stdout) == (expected == "undecided"), \
+            log.stdout[-2000:]
+        print(f"{name}: {s['outcome']} at t = {float(s['end_time_s']) * 1e3:.3f} ms, residual "
+              f"{float(s['residual_velocity_m_s']):.2f} m/s")
+
+    position = 'name="Position" type="string" value="0 0 3.1 mm"'
+    velocity = 'name="Velocity" type="string" value="0 0 -40 m/s"'
+    refused = (
+        ("overlapping", position, position.replace("0 0 3.1 mm", "0 0 1.5 mm"),
+         "Impactor/Position: the impactor overlaps the target at t = 0"),
+        ("aimed_past", position, position.replace("0 0 3.1 mm", "30 0 3.1 mm"),
+         "Impactor/Velocity: the impactor misses the target"),
+        ("flying_away", velocity, velocity.replace("0 0 -40", "0 0 40"),
+         "Impactor/Velocity: the impactor misses the target"),
+        ("sideways", velocity, velocity.replace("0 0 -40", "40 0 0"),
+         "Impactor/Velocity: the impactor misses the target"),
+    )
+    for name, old, new, message in refused:
+        result = subprocess.run([exe, "check", variant(text, work, name, [(old, new)])], env=env,
+                                capture_output=True, text=True, timeout=60)
+        assert result.returncode == 1, (name, result.returncode, result.stderr)
+        assert message in result.stderr, (name, result.stderr)
+        print(f"{name}: refused: {result.stderr.strip()[:150]}")
+    print("6 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()

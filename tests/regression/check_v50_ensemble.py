@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""Issue 13 tests of `pdimpact v50` with a perturbed ensemble (tests/regression/decks/v50_tiny.xml):
+- the series: its ensemble rows carry distinct seeds and perturbations within the deck's scatter;
+  v50.txt has the probit V50 inside its 95 % interval, V10 < V50 < V90, the MIL-STD-662F style
+  and Lambert-Jonas lines; the probit curve rises; the plots are written;
+- the series run again gives the same shots.csv (all but the wall times), and every shot the
+  same fields (each snapshot dataset bitwise) and impactor motion and broken-bond counts
+  (history.csv, bitwise; global energy sums may differ in the last bits between rank counts,
+  see compare_runs.py): a seed and the deck reproduce a shot;
+- with --mpiexec "<launcher of 2 ranks>": the second series instead runs on 2 ranks with
+  --groups 2 (each ensemble shot on one rank) and must give the same; then, as after a kill
+  during the ensemble (shots.csv with the nominal shots only, the last shot unfinished),
+  --resume takes the nominal shots from shots.csv and the finished ensemble shots from their
+  own shot.csv without running them, runs the last one, and gives the same table.
+
+usage: check_v50_ensemble.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher>"]
+"""
+import csv
+import math
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_runs import history  # noqa: E402
+
+
+def key_values(path):
+    with open(path) as f:
+        return dict(line.split(": ", 1) for line in f.read().splitlines())
+
+
+def table(directory):
+    with open(os.path.join(directory, "shots.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def without_wall_time(rows):
+    return [{k: v for k, v in r.items() if k != "wall_time_s"} for r in rows]
+
+
+def series(command, deck, out, env, extra=()):
+    result = subprocess.run(command + ["v50", deck, "--output", out, *extra], env=env,
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    return result.stdout
+
+
+def same_series(a, b):
+    ta, tb = table(a), table(b)
+    assert without_wall_time(ta) == without_wall_time(tb), (ta, tb)
+    for row in ta:
+        da, db = (os.path.join(d, row["directory"]) for d in (a, b))
+        (head, ha), (_, hb) = history(os.path.join(da, "history.csv")), \
+            history(os.path.join(db, "history.csv"))
+        exact = [k for k, c in enumerate(head)
+                 if c in ("step", "broken_bonds") or c.startswith("impactor_")]
+        assert ha.shape == hb.shape and np.array_equal(ha[:, exact], hb[:, exact]), da
+        snapshots = sorted(f for f in os.listdir(da) if f.endswith(".h5"))
+        assert snapshots == sorted(f for f in os.listdir(db) if f.endswith(".h5")), da
+        for name in snapshots:
+            with h5py.File(os.path.join(da, name)) as fa, h5py.File(os.path.join(db, name)) as fb:
+                for key in fa.keys():
+                    assert np.array_equal(fa[key][...], fb[key][...]), f"{da}/{name}:/{key}"
+    va, vb = key_values(os.path.join(a, "v50.txt")), key_values(os.path.join(b, "v50.txt"))
+    assert va == vb, (va, vb)
+
+
+def main():
+    exe, deck, work = sys.argv[1:4]
+    options = sys.argv[4:]
+    launcher = shlex.split(options[options.index("--mpiexec") + 1]) if "--mpiexec" in options else []
+    text = open(deck).read()
+    ensemble = int(re.search(r'name="Ensemble Shots" type="int" value="(\d+)"', text).group(1))
+    scatter_mm = float(re.search(r'name="Impact Point Scatter" type="string" value="([0-9.]+) mm"',
+                                 text).group(1))
+    obliquity_deg = float(re.search(r'name="Obliquity Scatter" type="string" value="([0-9.]+) deg"',
+                                    text).group(1))
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    # The sequential series on 2 threads, the grouped one on 2 ranks of 1 thread: results do not
+    # depend on either.
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_PROC_BIND="false")
+    first = os.path.join(work, "first")
+    series([exe], deck, first, dict(env, OMP_NUM_THREADS="2"))
+
+    rows = table(first)
+    perturbed = [r for r in rows if int(r["seed"]) > 0]
+    assert len(perturbed) == ensemble, rows
+    assert len({r["seed"] for r in perturbed}) == ensemble, perturbed
+    for r in perturbed:
+        assert 0 < float(r["impact_offset_m"]) <= scatter_mm * 1e-3, r
+        assert 0 < float(r["obliquity_deg"]) <= obliquity_deg + 1e-9, r
+    limit = key_values(os.path.join(first, "v50.txt"))
+    assert limit["probit"] in ("fitted", "separated (no overlap zone: sigma's estimate is 0)"), limit
+    v50 = float(limit["v50_m_s"])
+    low = -math.inf if limit["v50_low_m_s"] == "unbounded" else float(limit["v50_low_m_s"])
+    high = math.inf if limit["v50_high_m_s"] == "unbounded" else float(limit["v50_high_m_s"])
+    assert low <= v50 <= high, limit
+    assert float(limit["v10_m_s"]) <= v50 <= float(limit["v90_m_s"]), limit
+    for k in ("mil_std_v50_m_s", "lambert_jonas", "sigma_m_s", "counted_shots"):
+        assert k in limit, k
+    with open(os.path.join(first, "v50_probit.csv")) as f:
+        p = [float(r["probability"]) for r in csv.DictReader(f)]
+    assert all(b >= a for a, b in zip(p, p[1:])) and p[0] < 0.5 < p[-1], p
+    for png in ("v50_probit.png", "v50_residual.png"):
+        assert os.path.getsize(os.path.join(first, png)) > 1000, png
+    print(f"series: {len(rows)} shots, V50 {v50:.2f} m/s [{low:.2f}, {high:.2f}], "
+          f"MIL-STD {limit['mil_std_v50_m_s']}")
+
+    second = os.path.join(work, "second")
+    if not launcher:
+        series([exe], deck, second, dict(env, OMP_NUM_THREADS="2"))
+        same_series(first, second)
+        print("a second run reproduces every shot bitwise")
+        print("2 passed, 0 failed")
+        return
+    log = series(launcher + [exe], deck, second, env, ["--groups", "2"])
+    assert "2 groups of ranks at once" in log, log
+    same_series(first, second)
+    print("2 ranks in 2 groups: the same shots bitwise")
+
+    # A kill during the ensemble leaves shots.csv with the nominal shots only, and no v50.txt;
+    # say the last ensemble shot had not finished.
+    nominal = [r for r in rows if int(r["seed"]) == 0]
+    with open(os.path.join(second, "shots.csv")) as f:
+        lines = f.read().splitlines()
+    with open(os.path.join(second, "shots.csv"), "w") as f:
+        f.write("\n".join(lines[:1 + len(nominal)]) + "\n")
+    os.remove(os.path.join(second, "v50.txt"))
+    last = perturbed[-1]["directory"]
+    shutil.rmtree(os.path.join(second, last))
+    stamp = lambda r: os.stat(os.path.join(second, r["directory"], "history.csv")).st_mtime_ns
+    before = {r["directory"]: stamp(r) for r in rows if r["directory"] != last}
+    log = series(launcher + [exe], deck, second, env, ["--groups", "2", "--resume"])
+    assert log.count("from shots.csv") == len(nominal), log
+    assert {d: stamp({"directory": d}) for d in before} == before, "finished shots ran again"
+    assert os.path.exists(os.path.join(second, last, "shot.csv")), "the last shot did not run"
+    same_series(first, second)
+    print("resumed after a kill: the same table")
+    print("3 passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
