@@ -3,6 +3,7 @@ add_library(pdimpact_core
   input/schema.cpp
   input/validate.cpp
   input/deck.cpp
+  input/xml_check.cpp
   geometry/hat_profile.cpp
   geometry/region.cpp
   geometry/node_set.cpp

@@ -135,16 +135,24 @@ int main(int argc, char* argv[]) {
   bool resume = false;
   int groups = 1;
   for (int a = 3; a < argc; ++a) {
-    if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
+    const bool takes_value = !std::strcmp(argv[a], "--output") ||
+                             !std::strcmp(argv[a], "--restart") ||
+                             !std::strcmp(argv[a], "--groups");
+    if (takes_value && (a + 1 == argc || !std::strncmp(argv[a + 1], "--", 2))) {
+      std::cerr << "pdimpact " << command << " " << argv[a] << ": give its value after it\n"
+                << kUsage;
+      return 2;
+    }
+    if (!std::strcmp(argv[a], "--output")) {
       output_directory = argv[++a];
-    } else if (!std::strcmp(argv[a], "--restart") && a + 1 < argc && command == "run") {
+    } else if (!std::strcmp(argv[a], "--restart") && command == "run") {
       restart = argv[++a];
     } else if (!std::strcmp(argv[a], "--resume") && command == "v50") {
       resume = true;
     } else if (!std::strcmp(argv[a], "--groups") && command == "v50") {
       char* end = nullptr;
-      const long k = a + 1 < argc ? std::strtol(argv[a + 1], &end, 10) : 0;
-      if (a + 1 >= argc || *end != '\0' || k < 1 || k > 1 << 20) {
+      const long k = std::strtol(argv[a + 1], &end, 10);
+      if (*end != '\0' || k < 1 || k > 1 << 20) {
         std::cerr << "pdimpact v50 --groups: give a whole number of groups of MPI ranks, at "
                      "least 1\n";
         return 2;

@@ -34,6 +34,9 @@ gtest_discover_tests(pdimpact_unit_tests
 set(regression ${CMAKE_CURRENT_SOURCE_DIR}/regression)
 add_test(NAME cli_bad_decks
   COMMAND ${regression}/check_bad_decks.sh $<TARGET_FILE:pdimpact> ${regression}/bad_decks)
+add_test(NAME cli_bad_command_lines
+  COMMAND ${regression}/check_bad_cli.sh $<TARGET_FILE:pdimpact> ${regression}/decks/v50_tiny.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/bad_cli)
 add_test(NAME cli_output_reads_back
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_output.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/output_check 4)

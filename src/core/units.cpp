@@ -1,11 +1,12 @@
 #include "pdimpact/core/units.hpp"
-
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "pdimpact/core/error.hpp"
 
 namespace pdimpact::units {
 namespace {
@@ -173,14 +174,18 @@ std::vector<double> parse(const std::string& text, const Dimension& expected, in
   while (in >> token) {
     char* end = nullptr;
     const double v = std::strtod(token.c_str(), &end);
-    if (end != token.c_str() && *end == '\0' && static_cast<int>(values.size()) < count &&
-        unit.empty()) {
-      if (!std::isfinite(v)) throw std::invalid_argument("'" + token + "' is not a finite number");
+    if (end != token.c_str() && *end == '\0' && unit.empty()) {
+      if (!std::isfinite(v)) throw std::invalid_argument(quoted(token) + " is not a finite number");
+      if (static_cast<int>(values.size()) == count) {
+        throw std::invalid_argument("more than " + std::to_string(count) + " number" +
+                                    (count > 1 ? "s" : "") + " in " + quoted(text));
+      }
       values.push_back(v);
       continue;
     }
     if (!unit.empty()) {
-      throw std::invalid_argument("unexpected '" + token + "' after the unit '" + unit + "'");
+      throw std::invalid_argument("unexpected " + quoted(token) + " after the unit " +
+                                  quoted(unit));
     }
     unit = token;
   }
@@ -190,11 +195,11 @@ std::vector<double> parse(const std::string& text, const Dimension& expected, in
   if (static_cast<int>(values.size()) != count) {
     throw std::invalid_argument("expected " + what + ", e.g. " + examples(expected) +
                                 (count > 1 ? " (" + std::to_string(count) + " components)" : "") +
-                                "; got '" + text + "'");
+                                "; got " + quoted(text));
   }
   if (unit == "1") unit.clear();
   if (unit.empty() && expected != kDimensionless) {
-    throw std::invalid_argument("'" + text + "' has no unit; expected " + what + ", e.g. " +
+    throw std::invalid_argument(quoted(text) + " has no unit; expected " + what + ", e.g. " +
                                 examples(expected));
   }
   // "1/s" is a valid rate: a leading "1/" divides.

@@ -106,17 +106,10 @@ std::string read_on_root(const std::string& path) {
   return comm::broadcast(text, 0);
 }
 
-/// The shots of the table at `path` (read on rank 0), on every rank.
-std::vector<Shot> shared_shot_table(const std::string& path, const std::string& scratch) {
-  const std::string text = read_on_root(path);
-  if (text.empty()) return {};
-  // Every rank parses the same text, so that all of them fail alike on a bad table.
-  if (comm::root()) output::write_text_atomically(scratch, text);
-  comm::sum(0.0);  // the copy is in place before anyone reads it
-  std::vector<Shot> shots = read_shot_table(scratch);
-  comm::sum(0.0);
-  if (comm::root()) std::remove(scratch.c_str());
-  return shots;
+/// The shots of the table at `path` (read on rank 0), on every rank: every rank parses the
+/// same text, so that all of them fail alike on a bad table.
+std::vector<Shot> shared_shot_table(const std::string& path) {
+  return parse_shot_table(read_on_root(path), path);
 }
 
 std::string vector_text(const std::array<double, 3>& v, const char* unit) {
@@ -379,7 +372,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
 
   if (comm::root()) output::make_directory(directory);
   const std::vector<Shot> earlier =
-      resume ? shared_shot_table(directory + "/shots.csv", directory + "/.shots.csv.read")
+      resume ? shared_shot_table(directory + "/shots.csv")
              : std::vector<Shot>();
   BallisticLimit r;
   auto write_table = [&] {
@@ -491,7 +484,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
           out << "== " << s.directory << ": from shots.csv: " << to_string(s.outcome) << std::endl;
           continue;
         }
-        const std::vector<Shot> done = resume ? read_shot_table(own) : std::vector<Shot>();
+        const std::vector<Shot> done = resume ? shared_shot_table(own) : std::vector<Shot>();
         if (!done.empty() && same_shot(done.front(), s)) {
           s = done.front();
           out << "== " << s.directory << ": from its shot.csv: " << to_string(s.outcome)
@@ -512,7 +505,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
     comm::sum(0.0);
     for (Shot& s : planned) {
       const std::string own = directory + "/" + s.directory + "/shot.csv";
-      const std::vector<Shot> row = shared_shot_table(own, own + ".read");
+      const std::vector<Shot> row = shared_shot_table(own);
       if (row.empty()) throw RunError(own + ": missing after the ensemble");
       s = row.front();
       r.shots.push_back(s);

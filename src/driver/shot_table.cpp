@@ -2,7 +2,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -40,10 +39,10 @@ std::string shot_table(const std::vector<Shot>& shots, int first_number) {
   return t.str();
 }
 
-std::vector<Shot> read_shot_table(const std::string& path) {
+std::vector<Shot> parse_shot_table(const std::string& text, const std::string& path) {
   std::vector<Shot> shots;
-  std::ifstream file(path);
-  if (!file) return shots;
+  if (text.empty()) return shots;
+  std::istringstream file(text);
   std::string line;
   std::getline(file, line);
   std::map<std::string, std::size_t> column;

@@ -1,11 +1,13 @@
 #include "pdimpact/input/deck.hpp"
 
 #include <Teuchos_XMLParameterListCoreHelpers.hpp>
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <climits>
+#include <cstdlib>
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/input/validate.hpp"
+#include "pdimpact/input/xml_check.hpp"
 
 namespace pdimpact::input {
 
@@ -85,25 +87,14 @@ std::vector<std::string> Section::sublist_names() const {
 }
 
 Deck Deck::load(const std::string& file, const Schema& schema) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "", "cannot open the deck file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file, schema);
+  std::string text, why;
+  if (!read_deck_text(file, text, why)) throw InputError(file, "", "the deck file " + why);
+  return parse(text, file, schema);
 }
 
 Deck Deck::parse(const std::string& xml, const std::string& name, const Schema& schema) {
-  Teuchos::RCP<Teuchos::ParameterList> list;
-  try {
-    list = Teuchos::getParametersFromXmlString(xml);
-  } catch (const std::exception& e) {
-    // Teuchos wraps the parser's message in its own throw diagnostics; keep the parser's line.
-    std::string what = e.what();
-    if (auto pos = what.find("XML parse error"); pos != std::string::npos) what = what.substr(pos);
-    if (auto end = what.find('\n'); end != std::string::npos) what = what.substr(0, end);
-    throw InputError(name, "", "malformed XML deck: " + what);
-  }
-  return validated(list, name, schema);
+  check_deck_xml(xml, name);
+  return validated(Teuchos::getParametersFromXmlString(xml), name, schema);
 }
 
 namespace {
@@ -113,34 +104,44 @@ std::string directory_of(const std::string& file) {
   return slash == std::string::npos ? "." : file.substr(0, slash);
 }
 
-/// Sublists with a "File" parameter take the parameters of that XML file (relative to the
-/// deck's directory) that they do not set themselves. Whether "File" is allowed in a sublist is
-/// the schema's business; this only merges.
+/// Sublists with a "File" parameter take the parameters of that XML file (relative to the file
+/// that names it) that they do not set themselves; an included file may include others, but not
+/// itself (`chain`: the files being included, outermost first). Whether "File" is allowed in a
+/// sublist is the schema's business; this only merges.
 void merge_included_files(Teuchos::ParameterList& list, const std::string& deck,
-                          const std::string& path) {
+                          const std::string& including, const std::string& path,
+                          std::vector<std::string>& chain) {
+  std::vector<std::string> merged;  // sublists taken from an included file: already expanded
   if (list.isType<std::string>("File") && !list.get<std::string>("File").empty()) {
     const std::string name = list.get<std::string>("File");
     const std::string where = (path.empty() ? "" : path + "/") + "File";
-    const std::string full = name[0] == '/' ? name : directory_of(deck) + "/" + name;
-    std::ifstream in(full);
-    if (!in) throw InputError(deck, where, "cannot open '" + full + "'");
-    std::stringstream text;
-    text << in.rdbuf();
-    Teuchos::RCP<Teuchos::ParameterList> included;
-    try {
-      included = Teuchos::getParametersFromXmlString(text.str());
-    } catch (const std::exception& e) {
-      throw InputError(deck, where, "'" + full + "' is not a valid XML ParameterList");
+    const std::string full = name[0] == '/' ? name : directory_of(including) + "/" + name;
+    std::string text, why;
+    if (!read_deck_text(full, text, why)) throw InputError(deck, where, "'" + full + "' " + why);
+    char resolved[PATH_MAX];
+    const std::string id = realpath(full.c_str(), resolved) ? resolved : full;
+    if (std::find(chain.begin(), chain.end(), id) != chain.end()) {
+      std::string cycle;
+      for (const auto& f : chain) cycle += f + " -> ";
+      throw InputError(deck, where, "'" + full + "' includes itself: " + cycle + id);
     }
+    check_deck_xml(text, full);
+    const auto included = Teuchos::getParametersFromXmlString(text);
+    chain.push_back(id);
+    // The included file's own includes, relative to it, before its entries are merged.
+    merge_included_files(*included, deck, full, path, chain);
+    chain.pop_back();
     for (auto it = included->begin(); it != included->end(); ++it) {
-      if (!list.isParameter(included->name(it)))
-        list.setEntry(included->name(it), included->entry(it));
+      if (list.isParameter(included->name(it))) continue;
+      list.setEntry(included->name(it), included->entry(it));
+      merged.push_back(included->name(it));
     }
   }
   for (auto it = list.begin(); it != list.end(); ++it) {
-    if (list.entry(it).isList()) {
-      const std::string name = list.name(it);
-      merge_included_files(list.sublist(name), deck, path.empty() ? name : path + "/" + name);
+    const std::string name = list.name(it);
+    if (list.entry(it).isList() && std::find(merged.begin(), merged.end(), name) == merged.end()) {
+      merge_included_files(list.sublist(name), deck, including,
+                           path.empty() ? name : path + "/" + name, chain);
     }
   }
 }
@@ -149,7 +150,9 @@ void merge_included_files(Teuchos::ParameterList& list, const std::string& deck,
 
 Deck Deck::validated(Teuchos::RCP<Teuchos::ParameterList> list, const std::string& file,
                      const Schema& schema) {
-  merge_included_files(*list, file, "");
+  char resolved[PATH_MAX];
+  std::vector<std::string> chain{realpath(file.c_str(), resolved) ? resolved : file};
+  merge_included_files(*list, file, file, "", chain);
   const auto issues = validate(*list, schema);
   if (!issues.empty()) {
     std::string message;

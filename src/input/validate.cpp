@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "pdimpact/core/error.hpp"
+
 namespace pdimpact::input {
 namespace {
 
@@ -85,8 +87,8 @@ std::string check_value(const Teuchos::ParameterEntry& e, const Parameter& p) {
       }
       for (double v : values) {
         if (!p.range.contains(v)) {
-          return "value '" + text + "' = " + units::format(v, p.dimension) + " is out of range " +
-                 p.range.describe(p.dimension);
+          return "value " + quoted(text) + " = " + units::format(v, p.dimension) +
+                 " is out of range " + p.range.describe(p.dimension);
         }
       }
       return "";
@@ -107,7 +109,7 @@ std::string check_value(const Teuchos::ParameterEntry& e, const Parameter& p) {
         if (c == v) return "";
       }
       const auto near = near_names(v, p.choices);
-      return "'" + v + "' is not a valid choice" +
+      return quoted(v) + " is not a valid choice" +
              (near.empty() ? "" : "; did you mean '" + near.front() + "'?") +
              " Valid: " + join(p.choices);
     }

@@ -156,7 +156,7 @@ TEST(DeckErrors, AllProblemsReportedAtOnce) {
 
 TEST(DeckErrors, IncludedMaterialFileMustExist) {
   const auto m = error_of(with_material(param("File", "no/such/material.xml")));
-  EXPECT_NE(m.find("bad.xml: Materials/solid/File: cannot open './no/such/material.xml'"),
+  EXPECT_NE(m.find("bad.xml: Materials/solid/File: './no/such/material.xml' cannot be opened"),
             std::string::npos)
       << m;
 }

@@ -5,6 +5,14 @@
 
 namespace pdimpact {
 
+/// `text` in quotes for a message, cut to its first 60 characters when longer (a message should
+/// not echo a megabyte value).
+inline std::string quoted(const std::string& text) {
+  constexpr std::size_t kShown = 60;
+  if (text.size() <= kShown) return "'" + text + "'";
+  return "'" + text.substr(0, kShown) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 /// A problem with the input deck: names the file, the parameter's path in the deck and what was
 /// expected.
 class InputError : public std::runtime_error {

@@ -11,8 +11,8 @@ namespace pdimpact {
 /// The table's text: a header and one row per shot, in order (shot numbers from 1).
 std::string shot_table(const std::vector<Shot>& shots, int first_number = 1);
 
-/// The shots of the table at `path`; empty when the file does not exist. Throws RunError naming
-/// the file, row and column of anything it cannot read.
-std::vector<Shot> read_shot_table(const std::string& path);
+/// The shots of a table's `text` (empty text: none). Throws RunError naming `file`, the row and
+/// the column of anything it cannot read.
+std::vector<Shot> parse_shot_table(const std::string& text, const std::string& file);
 
 }  // namespace pdimpact
