@@ -4,6 +4,7 @@ add_library(pdimpact_core
   input/validate.cpp
   input/deck.cpp
   input/xml_check.cpp
+  input/deck_fingerprint.cpp
   geometry/hat_profile.cpp
   geometry/region.cpp
   geometry/node_set.cpp
@@ -34,6 +35,7 @@ add_library(pdimpact_core
   driver/simulation.cpp
   driver/run.cpp
   driver/probit_fit.cpp
+  driver/memory_estimate.cpp
   driver/progress.cpp
   driver/check_report.cpp
   driver/checkpoint.cpp

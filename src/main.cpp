@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -161,6 +162,20 @@ int main(int argc, char* argv[]) {
       ++a;
     } else if (std::strncmp(argv[a], "--kokkos", 8) != 0) {
       std::cerr << "pdimpact " << command << ": unknown option '" << argv[a] << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (!restart.empty() && !output_directory.empty()) {
+    // The continued run first removes the files of its output directory: not the checkpoint.
+    std::error_code ec;
+    const auto from =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(restart).parent_path(), ec);
+    const auto to =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(output_directory), ec);
+    if (from == to) {
+      std::cerr << "pdimpact run --restart: --output " << output_directory
+                << " is the directory of the checkpoint; a run clears its output directory "
+                   "first, so write the continued run elsewhere\n";
       return 2;
     }
   }

@@ -37,6 +37,14 @@ add_test(NAME cli_bad_decks
 add_test(NAME cli_bad_command_lines
   COMMAND ${regression}/check_bad_cli.sh $<TARGET_FILE:pdimpact> ${regression}/decks/v50_tiny.xml
           ${CMAKE_CURRENT_BINARY_DIR}/bad_cli)
+# A fresh seed each run (printed, and rerun with --seed); 45 s of mutated decks.
+add_test(NAME cli_fuzz_check
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/fuzz_check.py $<TARGET_FILE:pdimpact>
+          ${CMAKE_CURRENT_BINARY_DIR}/fuzz ${regression}/decks/small_tension.xml
+          ${regression}/decks/v50_tiny.xml ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml
+          ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
+          ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml --budget 45)
 add_test(NAME cli_output_reads_back
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_output.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/output_check 4)

@@ -372,8 +372,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
 
   if (comm::root()) output::make_directory(directory);
   const std::vector<Shot> earlier =
-      resume ? shared_shot_table(directory + "/shots.csv")
-             : std::vector<Shot>();
+      resume ? shared_shot_table(directory + "/shots.csv") : std::vector<Shot>();
   BallisticLimit r;
   auto write_table = [&] {
     if (comm::root()) output::write_text_atomically(directory + "/shots.csv", shot_table(r.shots));

@@ -96,6 +96,7 @@ void Simulation::print_check(std::ostream& os) const {
   const std::int64_t stored = global_stored_bonds_;
 
   os << std::setprecision(6);
+  for (const auto& w : warnings_) os << "warning: " << w << "\n";
   os << "Derived values\n"
      << "  nodes:                 " << n << "\n"
      << "  bonds:                 " << stored / 2 << " (" << stored
@@ -192,6 +193,13 @@ void Simulation::print_check(std::ostream& os) const {
      << node_bytes() / std::max(nodes_.count, 1) << " B per node, "
      << (bonds_.count() ? bond_bytes() / static_cast<double>(bonds_.count()) : 0)
      << " B per stored bond)\n"
+     << "  set-up memory estimate: " << memory_estimate_.bytes / 1048576.0
+     << " MiB per rank, made before allocating (" << memory_estimate_.stored_bonds
+     << " stored bonds in the full neighbour list); limit "
+     << (memory_limit_ > 0 ? std::to_string(static_cast<long long>(memory_limit_ / 1048576.0)) +
+                                 " MiB (Discretization/Memory Limit MiB)"
+                           : std::string("unknown"))
+     << "\n"
      << "  output directory:      " << output_.directory << "\n";
 }
 

@@ -46,6 +46,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
     file.attribute("nodes", global_nodes_);
     file.attribute("stored_bonds", static_cast<double>(global_stored_bonds_));
     file.attribute("viscous_dissipation", dissipation);
+    file.attribute("physics_fingerprint", static_cast<double>(physics_fingerprint_));
     for (int k = 0; k < 4; ++k) {
       file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
                         nodes.first, nodes.count);
@@ -81,6 +82,14 @@ void Simulation::restore_checkpoint(const std::string& path) {
     throw RunError(path +
                    " was written by another model (node or bond count or time step "
                    "differ from this deck's)");
+  }
+  if (!file.has_attribute("physics_fingerprint") ||
+      file.read_attribute("physics_fingerprint") != static_cast<double>(physics_fingerprint_)) {
+    throw RunError(path +
+                   " was written by a deck with other physics (a material, region, boundary "
+                   "condition, impactor or solver value differs; only Output, the Ballistic "
+                   "Limit list and the run's length and stopping rules may change for a "
+                   "restart), or before checkpoints carried a deck fingerprint");
   }
   const std::vector<std::int64_t> local_nodes(partition_.local_to_global.begin(),
                                               partition_.local_to_global.end());

@@ -23,8 +23,14 @@ input::SchemaPtr discretization_schema() {
               positive(), true)
       .length_or_grid_multiple("Horizon",
                                "Peridynamic horizon delta: a length, or a multiple of the grid "
-                               "spacing ('3.015 dx'); must exceed the largest lattice spacing",
-                               "3.015 dx");
+                               "spacing ('3.015 dx'); must exceed the largest lattice spacing "
+                               "and should not exceed the body",
+                               "3.015 dx")
+      .integer("Memory Limit MiB",
+               "Memory one MPI rank may use for the model; a deck whose estimate (printed by "
+               "check) exceeds it is refused before anything is allocated. 0: the host's "
+               "available memory shared among its ranks",
+               "0", non_negative());
   return s;
 }
 

@@ -93,6 +93,7 @@ RunSummary Simulation::run(std::ostream& log) {
     log << " (" << comm::size() << " MPI ranks x " << ExecSpace().concurrency() << " threads)";
   }
   log << std::endl;
+  for (const auto& w : warnings_) log << "warning: " << w << std::endl;
   timers_.reset();
   Progress progress(log, total_steps_, output_.progress_interval);
   // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.

@@ -8,6 +8,8 @@
 
 #include "pdimpact/contact/impactor_path.hpp"
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/driver/memory_estimate.hpp"
+#include "pdimpact/input/deck_fingerprint.hpp"
 #include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/local_model.hpp"
@@ -33,7 +35,8 @@ std::string default_output_directory(const std::string& deck_file) {
 
 }  // namespace
 
-Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
+Simulation::Simulation(const input::Deck& deck)
+    : file_(deck.file()), physics_fingerprint_(input::deck_fingerprint(deck.list())) {
   const input::Section root = deck.root();
   title_ = root.text("Title");
 
@@ -70,6 +73,7 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
       }
     }
     regions_.push_back(read_region(r, pmb_names, laminates_, grid_spacing_));
+    note_adjusted_spacing(r, regions_.back());
     for (int d = 0; d < 3; ++d) {
       if (!(horizon_ > regions_.back().spacing[d])) {
         std::ostringstream os;
@@ -82,10 +86,23 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
       }
     }
   }
+  note_horizon_beyond_body(disc);
   bool any_laminate = false, any_pmb = false;
   for (const auto& r : regions_) (r.laminate >= 0 ? any_laminate : any_pmb) = true;
   if (any_laminate && any_pmb) {
     regions.fail("", "PMB and Laminate regions in one deck are not supported yet");
+  }
+  memory_estimate_ = estimate_memory(regions_, horizon_);
+  memory_limit_ = memory_limit_bytes(disc.integer("Memory Limit MiB"));
+  if (memory_limit_ > 0 && memory_estimate_.bytes > memory_limit_) {
+    std::ostringstream os;
+    os << std::setprecision(3) << "the model would need about "
+       << memory_estimate_.bytes / (1 << 30) << " GiB per rank (" << memory_estimate_.nodes
+       << " nodes, " << memory_estimate_.stored_bonds << " stored bonds at set-up), more than the "
+       << memory_limit_ / (1 << 30)
+       << " GiB it may use; coarsen the Grid Spacing, shrink the regions or the Horizon, or set "
+          "Memory Limit MiB if more memory is really there";
+    disc.fail("Memory Limit MiB", os.str());
   }
   nodes_ = generate_nodes(regions_, file_);
   bonds_ = build_bond_list(nodes_.x, horizon_);
@@ -180,6 +197,11 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
                 "no node has a bond, so there is no stable time step; is the horizon "
                 "larger than the grid spacing?");
   }
+  if (!(stable_dt_ > 0)) {
+    root.fail("Materials", "the stable time step is " + units::format(stable_dt_, units::kTime) +
+                               ": a density, modulus or contact stiffness is degenerate (too "
+                               "small or too large to compute with)");
+  }
   const double limit = safety_factor_ * stable_dt_;
   dt_ = limit;
   if (solver.has("Time Step")) {
@@ -200,9 +222,18 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
     solver.fail(has_end ? "Number of Steps" : "End Time",
                 "give exactly one of End Time and Number of Steps");
   }
-  total_steps_ =
-      has_end ? static_cast<long>(std::ceil(solver.quantity("End Time", units::kTime) / dt_ - 1e-9))
-              : steps;
+  // A run of no step, or of more than anyone could wait for, is a unit slip or a degenerate
+  // material, not a simulation.
+  constexpr double kMostSteps = 1e10;
+  const double ratio = has_end ? solver.quantity("End Time", units::kTime) / dt_ : steps;
+  if (!(ratio >= 1 - 1e-9) || !(ratio <= kMostSteps)) {
+    std::ostringstream os;
+    os << std::setprecision(3) << "gives " << ratio << " steps of "
+       << units::format(dt_, units::kTime) << "; a run needs at least one and at most "
+       << kMostSteps << " (check the units, the time step and the materials)";
+    solver.fail(has_end ? "End Time" : "Number of Steps", os.str());
+  }
+  total_steps_ = has_end ? static_cast<long>(std::ceil(ratio - 1e-9)) : steps;
 
   for (const auto& bc : conditions_) {
     if (bc.type == BoundaryCondition::Type::InitialVelocity) {
@@ -237,6 +268,43 @@ Simulation::Simulation(const input::Deck& deck) : file_(deck.file()) {
                                  ? solver.quantity("Maximum Extension", units::kTime)
                                  : 3 * total_steps_ * dt_;
     max_steps_ = total_steps_ + static_cast<long>(std::ceil(extension / dt_ - 1e-9));
+  }
+}
+
+void Simulation::note_adjusted_spacing(const input::Section& section, const Region& region) {
+  // An extent within 1 % of a whole number of spacings is accepted with the lattice spacing
+  // that fills it; say so where that is not the Grid Spacing. Through the thickness a Plate with
+  // Layers and a laminate have their own spacing by design.
+  const bool own_thickness_spacing =
+      region.laminate >= 0 || (section.text("Shape") == "Plate" && section.integer("Layers") > 0);
+  for (int d = 0; d < (own_thickness_spacing ? 2 : 3); ++d) {
+    const double h = region.spacing[d];
+    if (std::fabs(h - grid_spacing_) <= 1e-9 * grid_spacing_) continue;
+    std::ostringstream os;
+    os << std::setprecision(4) << section.path() << ": its extent along "
+       << "xyz"[d] << " is " << region.counts[d] << " spacings of "
+       << units::format(h, units::kLength) << ", not of the Grid Spacing "
+       << units::format(grid_spacing_, units::kLength) << " (" << std::showpos
+       << 100 * (h / grid_spacing_ - 1) << std::noshowpos << " %)";
+    warnings_.push_back(os.str());
+  }
+}
+
+void Simulation::note_horizon_beyond_body(const input::Section& discretization) {
+  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Region& r : regions_) {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], r.lower[d]);
+      hi[d] = std::max(hi[d], r.lower[d] + r.extent(d));
+    }
+  }
+  const double largest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (horizon_ > largest) {
+    warnings_.push_back(discretization.path_of("Horizon") + ": the horizon " +
+                        units::format(horizon_, units::kLength) +
+                        " is larger than the whole body (its largest extent " +
+                        units::format(largest, units::kLength) +
+                        "): every node bonds to almost every other, and no part is bulk");
   }
 }
 

@@ -36,7 +36,8 @@ input::SchemaPtr region_schema() {
       "each node carries its layer's fibre angle.");
   in_plane(*laminate)
       .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
-      .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1))
+      .integer("Layers Per Sublaminate", "Node layers through each sublaminate (at most 100)", "1",
+               between(1, 100))
       .real("Lattice Angle",
             "Turns the in-plane lattice about z by this many degrees, so that fibres at any angle "
             "(layup angle minus this one a multiple of 45) lie along lattice bonds; the plate "
@@ -57,7 +58,8 @@ input::SchemaPtr region_schema() {
       .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
                 positive(), true)
       .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
-      .integer("Layers Per Sublaminate", "Node layers through each sublaminate", "1", at_least(1))
+      .integer("Layers Per Sublaminate", "Node layers through each sublaminate (at most 100)", "1",
+               between(1, 100))
       .quantity("Width", kLength, "Flange tip to flange tip", "5.4 in", positive())
       .quantity("Height", kLength, "Base to the crown's outer surface", "1.4 in", positive())
       .quantity("Flange Width", kLength,

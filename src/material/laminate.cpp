@@ -72,14 +72,20 @@ std::vector<Ply> parse_layup(const std::string& text, double ply_thickness) {
   std::string suffix = text.substr(close + 1);
   const bool symmetric = !suffix.empty() && suffix.back() == 's';
   if (symmetric) suffix.pop_back();
-  int repeats = 1;
+  long repeats = 1;
   if (!suffix.empty()) {
     char* end = nullptr;
-    repeats = static_cast<int>(std::strtol(suffix.c_str(), &end, 10));
+    repeats = std::strtol(suffix.c_str(), &end, 10);
     if (*end != '\0' || repeats < 1) {
       throw std::invalid_argument("layup '" + text + "': '" + suffix +
                                   "' after ']' must be a repeat count and/or 's'");
     }
+  }
+  // Far above any laminate (the paper's skin has 24 plies): a typo, not a layup.
+  constexpr long kMostPlies = 10000;
+  if (repeats * static_cast<long>(angles.size()) * (symmetric ? 2 : 1) > kMostPlies) {
+    throw std::invalid_argument("layup '" + text + "' has more than " + std::to_string(kMostPlies) +
+                                " plies");
   }
   std::vector<double> stack;
   for (int r = 0; r < repeats; ++r) stack.insert(stack.end(), angles.begin(), angles.end());

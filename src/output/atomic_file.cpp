@@ -1,5 +1,6 @@
 #include "pdimpact/output/atomic_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -50,16 +51,34 @@ void make_directory(const std::string& path) {
   if (ec) throw RunError("cannot create output directory " + path + ": " + ec.message());
 }
 
+bool is_output_file_name(const std::string& name) {
+  for (const char* ours :
+       {"mesh.h5", "fields.xdmf", "history.csv", "summary.txt", "checkpoint.h5", "shot.csv"}) {
+    if (name == ours) return true;
+  }
+  // snapshot_<8 digits>.h5
+  const std::string prefix = "snapshot_", suffix = ".h5";
+  if (name.size() != prefix.size() + 8 + suffix.size() || name.rfind(prefix, 0) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return false;
+  }
+  return std::all_of(name.begin() + prefix.size(), name.end() - suffix.size(),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
 void remove_previous_output(const std::string& directory) {
   std::error_code ec;
   if (!std::filesystem::is_directory(directory, ec)) return;
   for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
-    const std::string name = entry.path().filename().string();
-    const bool ours = name.rfind("snapshot_", 0) == 0 || name == "mesh.h5" ||
-                      name == "fields.xdmf" || name == "history.csv" || name == "summary.txt" ||
-                      name == "checkpoint.h5" ||
-                      (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0);
-    if (ours && entry.is_regular_file()) std::filesystem::remove(entry.path(), ec);
+    std::string name = entry.path().filename().string();
+    const std::string partial = ".partial";  // a file being written (atomic_file.hpp)
+    if (name.size() > partial.size() &&
+        name.compare(name.size() - partial.size(), partial.size(), partial) == 0) {
+      name.resize(name.size() - partial.size());
+    }
+    if (is_output_file_name(name) && entry.is_regular_file()) {
+      std::filesystem::remove(entry.path(), ec);
+    }
   }
 }
 

@@ -110,6 +110,10 @@ void H5File::read_rows(const std::string& name, hid_t type, void* data, hsize_t 
   if (status < 0) throw RunError("cannot read dataset /" + name + " from " + path_);
 }
 
+bool H5File::has_attribute(const std::string& name) const {
+  return H5Aexists(id_, name.c_str()) > 0;
+}
+
 double H5File::read_attribute(const std::string& name) const {
   const hid_t attr = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
   if (attr < 0) throw RunError(path_ + " has no attribute " + name);

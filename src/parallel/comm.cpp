@@ -157,7 +157,21 @@ int world_size() {
   return p;
 }
 
+int ranks_on_this_host() {
+  // Found once, over all ranks: a group (GroupScope) must never need a collective over all.
+  static int count = 0;
+  if (count > 0) return count;
+  count = 1;
+  if (!active() || world_size() == 1) return count;
+  MPI_Comm host;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, world_rank(), MPI_INFO_NULL, &host);
+  MPI_Comm_size(host, &count);
+  MPI_Comm_free(&host);
+  return count;
+}
+
 GroupScope::GroupScope(int groups) {
+  ranks_on_this_host();  // while every rank is here
   const int ranks = world_size();
   group_ = world_rank() * groups / ranks;  // consecutive ranks, sizes differing by at most one
   if (!active() || groups == 1) return;

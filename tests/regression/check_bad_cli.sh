@@ -36,5 +36,32 @@ printf '%s\n%s\n' \
   "1,abc,0,0,rebound,0,0,0,0,0,0,shot_01" >"$work/series/shots.csv"
 expect 3 "shots.csv, row 2, column impact_velocity_m_s: 'abc' is not a number" \
   "$exe" v50 "$deck" --output "$work/series" --resume
+# A run clears only files of its own names from its output directory; a restart may not write
+# into the checkpoint's own directory (it would delete the checkpoint first).
+out="$work/own_files"
+mkdir -p "$out"
+echo "my notes" >"$out/notes.txt"
+echo "half a download" >"$out/download.partial"
+echo "not ours" >"$out/snapshot_old_copy.h5"
+echo "stale" >"$out/snapshot_00000001.h5"
+checked=$((checked + 1))
+if OMP_NUM_THREADS=1 timeout 120 "$exe" run "$deck" --output "$out" >/dev/null 2>&1 &&
+  [ -f "$out/notes.txt" ] && [ -f "$out/download.partial" ] && [ -f "$out/snapshot_old_copy.h5" ] &&
+  [ ! -f "$out/snapshot_00000001.h5" ] && [ -f "$out/summary.txt" ]; then
+  echo "ok   the output clean-up keeps a user's files and removes its own stale ones"
+else
+  echo "FAIL the output clean-up: $(ls "$out" | tr '\n' ' ')"; failures=$((failures + 1))
+fi
+touch "$out/checkpoint.h5"
+expect 2 "is the directory of the checkpoint" "$exe" run "$deck" --restart "$out/checkpoint.h5" --output "$out/"
+# Accepted but maybe not meant: warned about in check (exit 0).
+sed 's|name="Length" type="string" value="20 mm"|name="Length" type="string" value="20.1 mm"|' \
+  "$deck" >"$work/adjusted_spacing.xml"
+expect 0 "warning: Regions/plate: its extent along x is 20 spacings of 0.001005 m, not of the Grid Spacing 0.001 m (+0.5 %)" \
+  "$exe" check "$work/adjusted_spacing.xml"
+sed 's|<Parameter name="Grid Spacing" type="string" value="1 mm"/>|&<Parameter name="Horizon" type="string" value="25 dx"/>|' \
+  "$deck" >"$work/horizon_beyond_body.xml"
+expect 0 "warning: Discretization/Horizon: the horizon 0.025 m is larger than the whole body" \
+  "$exe" check "$work/horizon_beyond_body.xml"
 echo "$((checked - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

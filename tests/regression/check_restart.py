@@ -8,6 +8,9 @@ results do not depend on the ranks (compare_runs.py), so the restarted run still
 where the uninterrupted one ends; its kinetic energy, a sum reduced in another order, agrees to
 1e-12 relative.
 
+A checkpoint is refused under a deck whose physics differs while its node and bond counts and
+time step match (the impactor 1 % faster; the checkpoint's deck fingerprint).
+
 With --velocity and --rate-time the deck's copy gets that impactor velocity and a Rate Time in
 its material (compare_runs.py's deck_copy): a laminate impact then also carries the rate term's
 dissipation and the interply pairs' cohesive damage across the restart.
@@ -74,9 +77,22 @@ def main():
         for col in sums:  # sums over ranks: to 1e-12 when the ranks differ
             a, b = (float(rows[name][s][col]) for name in ("straight", "resumed"))
             assert abs(a - b) <= 1e-12 * abs(a), (s, col, a, b)
+    # The same checkpoint under a deck whose physics differs but whose node and bond counts and
+    # time step are the same (the impactor 1 % faster): refused, naming the checkpoint.
+    speed = re.search(r'name="Velocity" type="string" value="0 0 -([0-9.]+) ([a-z/]+)"', text)
+    other = os.path.join(work, "other_physics.xml")
+    with open(other, "w") as f:
+        f.write(text.replace(speed.group(0), speed.group(0).replace(
+            speed.group(1), f"{float(speed.group(1)) * 1.01:g}")))
+    refused = subprocess.run([exe, "run", other, "--output", os.path.join(work, "other"),
+                              "--restart", checkpoint], env=env, capture_output=True, text=True,
+                             timeout=600)
+    assert refused.returncode == 3 and "was written by a deck with other physics" in refused.stderr, \
+        (refused.returncode, refused.stderr[-2000:])
     ranks = " (checkpoint from 2 ranks, restart on 1)" if launcher else ""
-    print(f"restart at step 350{ranks}: final fields bitwise equal, {len(common)} history rows equal")
-    print("1 passed, 0 failed")
+    print(f"restart at step 350{ranks}: final fields bitwise equal, {len(common)} history rows equal;"
+          " another deck's physics refused")
+    print("2 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -87,7 +87,9 @@
          panel. -->
     <Parameter name="Position" type="string" value="0 0 2.55 in"/>
     <Parameter name="Velocity" type="string" value="0 0 -400 ft/s"/>
-    <Parameter name="Contact Stiffness" type="string" value="5.766e8 N/m"/>
+    <!-- The flat panel's contact penalty (a tenth of its stiffest node's bond stiffness),
+         so that both panels use the same contact. -->
+    <Parameter name="Contact Stiffness" type="string" value="5.766e7 N/m"/>
   </ParameterList>
   <!-- A skin of twice the contact distance: few pairs between the thin layers, and a rebuild
        every few tens of steps instead of every few. -->

@@ -11,6 +11,7 @@
 #include "pdimpact/contact/short_range_forces.hpp"
 #include "pdimpact/contact/shot_outcome.hpp"
 #include "pdimpact/core/phase_timer.hpp"
+#include "pdimpact/driver/memory_estimate.hpp"
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/geometry/node_set.hpp"
 #include "pdimpact/geometry/nodes.hpp"
@@ -61,6 +62,8 @@ class Simulation {
 
   /// `pdimpact check`: derived values (counts, horizon, bond constants, time step, memory).
   void print_check(std::ostream& os) const;
+  /// What the deck asks for that is accepted but may not be meant (an adjusted spacing, ...).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// Runs to the end, writing fields, histories and the summary; progress goes to `log`.
   RunSummary run(std::ostream& log);
   void set_output_directory(const std::string& directory) { output_.directory = directory; }
@@ -129,6 +132,10 @@ class Simulation {
   /// 1 for each free velocity component of the owned nodes, 0 where a condition holds it.
   VectorField free_components() const;
   std::vector<double> history_row() const;
+  /// Warnings (warnings_) for a region whose lattice spacing is not the Grid Spacing, and for a
+  /// horizon larger than the whole body.
+  void note_adjusted_spacing(const input::Section& section, const Region& region);
+  void note_horizon_beyond_body(const input::Section& discretization);
   /// Refuses an impactor that overlaps the target at t = 0 or whose path misses it.
   void check_impactor_path(const input::Section& impactor) const;
   /// Moves the end of an undecided shot by a chunk, up to Maximum Extension; false when there
@@ -139,7 +146,11 @@ class Simulation {
   std::vector<std::string> history_columns() const;
 
   std::string file_;
+  std::uint64_t physics_fingerprint_ = 0;  // input/deck_fingerprint.hpp, kept in checkpoints
   std::string title_;
+  std::vector<std::string> warnings_;  // printed by check and at the start of a run
+  MemoryEstimate memory_estimate_;
+  double memory_limit_ = 0;  // [bytes]; 0: unknown
   double grid_spacing_ = 0;
   double horizon_ = 0;
   std::vector<PmbMaterial> materials_;

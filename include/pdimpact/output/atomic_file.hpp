@@ -21,9 +21,12 @@ void write_text_atomically(const std::string& path, const std::string& text);
 /// Creates a directory (and parents); RunError when impossible.
 void make_directory(const std::string& path);
 
-/// Removes the files an earlier run wrote into `directory` (snapshots, mesh, index, histories,
-/// summary, checkpoint, partial files), so its stale snapshots cannot mix with a new run's. Other
-/// files stay.
+/// Whether `name` is one of the names a run writes (mesh.h5, snapshot_<8 digits>.h5, ...).
+bool is_output_file_name(const std::string& name);
+
+/// Removes the files an earlier run wrote into `directory`: those of our own names, and the
+/// same names with .partial (files being written), so its stale snapshots cannot mix with a new
+/// run's. Other files (a user's notes, downloads) stay.
 void remove_previous_output(const std::string& directory);
 
 }  // namespace pdimpact::output

@@ -38,6 +38,10 @@ std::string broadcast(const std::string& text, int from);
 int world_rank();
 int world_size();
 
+/// How many of all ranks run on this host (collective over all ranks on the first call, which
+/// GroupScope makes before it splits them).
+int ranks_on_this_host();
+
 /// Splits all ranks into `groups` groups of consecutive ranks; while the scope lives every call
 /// above (and halo exchanges and parallel HDF5 files) works within this rank's group.
 /// Collective over all ranks; `groups` at most world_size().
