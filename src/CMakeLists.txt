@@ -48,6 +48,15 @@ add_library(pdimpact_core
   parallel/local_model.cpp
   parallel/gather.cpp
 )
+# The version source is written at every build (cmake/WriteVersion.cmake), changed only when the
+# commit is.
+set(PDIMPACT_VERSION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(pdimpact_version
+  COMMAND ${CMAKE_COMMAND} -D SOURCE_DIR=${PROJECT_SOURCE_DIR} -D VERSION=${PROJECT_VERSION}
+          -D OUT=${PDIMPACT_VERSION_SOURCE} -P ${PROJECT_SOURCE_DIR}/cmake/WriteVersion.cmake
+  BYPRODUCTS ${PDIMPACT_VERSION_SOURCE})
+target_sources(pdimpact_core PRIVATE ${PDIMPACT_VERSION_SOURCE})
+add_dependencies(pdimpact_core pdimpact_version)
 target_include_directories(pdimpact_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(pdimpact_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS}
   ${Trilinos_TPL_INCLUDE_DIRS} ${HDF5_C_INCLUDE_DIRS})

@@ -10,8 +10,10 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/core/version.hpp"
 #include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/simulation.hpp"
@@ -26,12 +28,16 @@ const char* kUsage =
     "  check deck.xml   validate the deck; print it fully defaulted and the derived values\n"
     "  v50   deck.xml   shots that bracket the ballistic limit (deck's Ballistic Limit list)\n"
     "  help             print the reference of every deck parameter (Markdown)\n"
+    "  --version        print the version and the git commit it was built from\n"
     "  --output DIR     write output to DIR instead of the deck's Output/Directory\n"
     "  --restart FILE   run: go on from a checkpoint.h5 of the same deck (Output/Checkpoint\n"
     "                   Interval); write the output elsewhere (--output)\n"
     "  --resume         v50: take the shots an interrupted series left in the output\n"
     "                   directory's shots.csv instead of running them again\n"
     "  --groups K       v50 under MPI: K groups of ranks run the ensemble's shots at once\n"
+    "  --set P=V        set the deck parameter at path P to V, e.g.\n"
+    "                   --set \"Impactor/Velocity=0 0 -350 ft/s\" (repeatable; checked like\n"
+    "                   the deck)\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
 /// Plots of a V50 series with the post-processing script, when Python with matplotlib is there.
@@ -74,14 +80,20 @@ int on_all_ranks(Work&& work) {
   return std::stoi(pdimpact::comm::broadcast(std::to_string(code), first));
 }
 
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
 int run_command(const std::string& command, const std::string& deck_file,
                 const std::string& output_directory, const std::string& restart, bool resume,
-                int groups) {
+                int groups, const Overrides& overrides) {
   std::ostream quiet(nullptr);  // ranks other than 0 print nothing
   std::ostream& out = pdimpact::comm::root() ? std::cout : quiet;
   std::optional<pdimpact::input::Deck> deck;
   if (int code = on_all_ranks([&] {
-        deck.emplace(pdimpact::input::Deck::load(deck_file, *pdimpact::deck_schema()));
+        const auto schema = pdimpact::deck_schema();
+        deck.emplace(pdimpact::input::Deck::load(deck_file, *schema));
+        for (const auto& [path, value] : overrides) {
+          deck.emplace(deck->with_override(path, value, *schema));
+        }
       })) {
     return code;
   }
@@ -115,6 +127,10 @@ int run_command(const std::string& command, const std::string& deck_file,
 
 int main(int argc, char* argv[]) {
   Teuchos::GlobalMPISession mpi(&argc, &argv, nullptr);
+  if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
+    std::cout << "pdimpact " << pdimpact::version() << "\n";
+    return 0;
+  }
   if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help")) {
     std::cout << kUsage;
     return argc < 2 ? 2 : 0;
@@ -135,10 +151,11 @@ int main(int argc, char* argv[]) {
   std::string output_directory, restart;
   bool resume = false;
   int groups = 1;
+  Overrides overrides;
   for (int a = 3; a < argc; ++a) {
     const bool takes_value = !std::strcmp(argv[a], "--output") ||
                              !std::strcmp(argv[a], "--restart") ||
-                             !std::strcmp(argv[a], "--groups");
+                             !std::strcmp(argv[a], "--groups") || !std::strcmp(argv[a], "--set");
     if (takes_value && (a + 1 == argc || !std::strncmp(argv[a + 1], "--", 2))) {
       std::cerr << "pdimpact " << command << " " << argv[a] << ": give its value after it\n"
                 << kUsage;
@@ -148,6 +165,15 @@ int main(int argc, char* argv[]) {
       output_directory = argv[++a];
     } else if (!std::strcmp(argv[a], "--restart") && command == "run") {
       restart = argv[++a];
+    } else if (!std::strcmp(argv[a], "--set")) {
+      const std::string assignment = argv[++a];
+      const auto equals = assignment.find('=');
+      if (equals == std::string::npos || equals == 0) {
+        std::cerr << "pdimpact " << command << " --set: give Path/Name=value, e.g. --set "
+                  << "\"Impactor/Velocity=0 0 -350 ft/s\" (got '" << assignment << "')\n";
+        return 2;
+      }
+      overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
     } else if (!std::strcmp(argv[a], "--resume") && command == "v50") {
       resume = true;
     } else if (!std::strcmp(argv[a], "--groups") && command == "v50") {
@@ -188,7 +214,7 @@ int main(int argc, char* argv[]) {
   // Past set-up, an error may strike one rank while the others wait for it in a collective
   // call: it ends them all (MPI_Abort) after printing.
   try {
-    return run_command(command, argv[2], output_directory, restart, resume, groups);
+    return run_command(command, argv[2], output_directory, restart, resume, groups, overrides);
   } catch (const std::exception& e) {
     const auto [code, message] = describe(e);
     std::cerr << message;

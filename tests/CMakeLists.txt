@@ -168,6 +168,10 @@ add_test(NAME mpi_v50_ensemble_groups_and_resume
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_v50_ensemble.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/v50_tiny.xml ${CMAKE_CURRENT_BINARY_DIR}/v50_ensemble
           --mpiexec ${PDIMPACT_MPIEXEC_2})
+add_test(NAME mpi_full_disk_ends_every_rank
+  COMMAND ${regression}/check_full_disk.sh $<TARGET_FILE:pdimpact> "${MPIEXEC_EXECUTABLE}"
+          ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties(mpi_full_disk_ends_every_rank PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME mpi_checkpoint_2_ranks_restart_1
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_restart
@@ -177,5 +181,5 @@ add_test(NAME mpi_checkpoint_2_ranks_restart_1
 set_tests_properties(mpi_1_vs_2_ranks_pmb mpi_1_vs_2_ranks_laminate_coupon
   mpi_1_vs_2_ranks_flat_panel_impact mpi_1_vs_2_ranks_stringer_impact
   mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_bad_launches mpi_v50_series_and_resume
-  mpi_v50_ensemble_groups_and_resume mpi_checkpoint_2_ranks_restart_1
+  mpi_v50_ensemble_groups_and_resume mpi_full_disk_ends_every_rank mpi_checkpoint_2_ranks_restart_1
   PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -11,6 +11,7 @@
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/core/random.hpp"
+#include "pdimpact/core/version.hpp"
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/shot_table.hpp"
 #include "pdimpact/driver/simulation.hpp"
@@ -242,7 +243,8 @@ void write_results(const BallisticLimit& r, const std::string& directory) {
   const double v50 = p.fitted ? p.v50 : r.bracket_v50;
   int counted = 0;
   for (const Shot& s : r.shots) counted += counts_for_ballistic_limit(s.outcome);
-  t << "shots: " << r.shots.size() << "\n"
+  t << "code_version: " << version() << "\n"
+    << "shots: " << r.shots.size() << "\n"
     << "counted_shots: " << counted << "\n"
     << "bracketed: " << (r.bracketed ? "yes" : "no") << "\n"
     << "highest_non_perforating_m_s: " << r.highest_stopped << "\n"

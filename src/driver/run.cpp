@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "pdimpact/core/version.hpp"
 #include "pdimpact/driver/progress.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/output/atomic_file.hpp"
@@ -47,7 +48,13 @@ RunSummary Simulation::run(std::ostream& log) {
   const std::string dir = output_.directory;
   const int global = global_nodes_;
   auto block = [&](const auto& field) { return collect_nodes(field, partition_, global); };
-  if (writer) output::remove_previous_output(dir);
+  if (writer) {
+    output::remove_previous_output(dir);
+    output::make_directory(dir);
+    output::write_text_atomically(
+        dir + "/deck_as_run.xml",
+        "<!-- " + file_ + " as run by pdimpact " + version() + " -->\n" + deck_xml_);
+  }
   output::FieldWriter fields(dir, global, block(nodes_.x), block(nodes_.volume),
                              block(nodes_.material), block(nodes_.region));
   std::optional<output::HistoryWriter> history;
@@ -185,7 +192,8 @@ RunSummary Simulation::run(std::ostream& log) {
 
   std::ostringstream text;
   text << std::setprecision(10);
-  text << "deck: " << file_ << "\n"
+  text << "code_version: " << version() << "\n"
+       << "deck: " << file_ << " (as run, with all defaults and includes: deck_as_run.xml)\n"
        << "title: " << title_ << "\n"
        << "nodes: " << global << "\n"
        << "bonds: " << global_stored_bonds_ / 2 << "\n"

@@ -36,7 +36,9 @@ std::string default_output_directory(const std::string& deck_file) {
 }  // namespace
 
 Simulation::Simulation(const input::Deck& deck)
-    : file_(deck.file()), physics_fingerprint_(input::deck_fingerprint(deck.list())) {
+    : file_(deck.file()),
+      physics_fingerprint_(input::deck_fingerprint(deck.list())),
+      deck_xml_(deck.to_xml()) {
   const input::Section root = deck.root();
   title_ = root.text("Title");
 

@@ -188,6 +188,52 @@ Deck Deck::with_integer(const std::string& path, int value, const Schema& schema
   return with(path, value, schema);
 }
 
+Deck Deck::with_override(const std::string& path, const std::string& value,
+                         const Schema& schema) const {
+  const std::string where = path + " (from --set)";
+  auto copy = Teuchos::rcp(new Teuchos::ParameterList(*list_));
+  Teuchos::ParameterList* list = copy.get();
+  std::string rest = path;
+  for (auto slash = rest.find('/'); slash != std::string::npos; slash = rest.find('/')) {
+    const std::string name = rest.substr(0, slash);
+    if (list->isParameter(name) && !list->isSublist(name)) {
+      throw InputError(file_, where, "'" + name + "' is a parameter, not a sublist");
+    }
+    list = &list->sublist(name);  // a new one is checked against the schema below
+    rest = rest.substr(slash + 1);
+  }
+  if (rest.empty() || list->isSublist(rest)) {
+    throw InputError(file_, where, "give the path of a parameter, e.g. Impactor/Velocity");
+  }
+  std::string type = "string";
+  if (list->isType<int>(rest)) {
+    type = "int";
+  } else if (list->isType<double>(rest)) {
+    type = "double";
+  } else if (list->isType<bool>(rest)) {
+    type = "bool";
+  } else if (!list->isParameter(rest)) {
+    for (const char* t : {"bool", "int", "double"}) {
+      if (parameter_value_problem(t, value).empty()) {
+        type = t;
+        break;
+      }
+    }
+  }
+  const std::string why = parameter_value_problem(type, value);
+  if (!why.empty()) throw InputError(file_, where, why);
+  if (type == "int") {
+    list->set(rest, std::stoi(value));
+  } else if (type == "double") {
+    list->set(rest, std::stod(value));
+  } else if (type == "bool") {
+    list->set(rest, value == "true");
+  } else {
+    list->set(rest, value);
+  }
+  return validated(copy, file_, schema);
+}
+
 std::string Deck::to_xml() const {
   std::ostringstream os;
   Teuchos::writeParameterListToXmlOStream(*list_, os);

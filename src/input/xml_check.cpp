@@ -38,8 +38,9 @@ bool whole_number(const std::string& v) {
   return true;
 }
 
-/// Why `value` is not a valid `type` ("" when it is).
-std::string value_problem(const std::string& type, const std::string& value) {
+}  // namespace
+
+std::string parameter_value_problem(const std::string& type, const std::string& value) {
   if (type == "string") return "";
   if (type == "int") {
     if (!whole_number(value)) return "int value " + quoted(value) + " is not a whole number";
@@ -68,6 +69,8 @@ std::string value_problem(const std::string& type, const std::string& value) {
   }
   return "unknown type " + quoted(type) + " (use string, double, int or bool)";
 }
+
+namespace {
 
 struct Checker {
   std::vector<std::string> problems;
@@ -113,7 +116,7 @@ struct Checker {
         continue;
       }
       const std::string why =
-          value_problem(child.getAttribute("type"), child.getAttribute("value"));
+          parameter_value_problem(child.getAttribute("type"), child.getAttribute("value"));
       if (!why.empty()) problems.push_back(where + ": " + why);
     }
   }

@@ -1,5 +1,7 @@
 #include "pdimpact/output/hdf5_file.hpp"
 
+#include <exception>
+
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/mpi_communicator.hpp"
@@ -40,14 +42,21 @@ H5File::H5File(const std::string& path, Mode mode, bool shared)
   id_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access)
                              : H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
   if (access != H5P_DEFAULT) H5Pclose(access);
-  if (id_ < 0) {
+  if (!all_ranks_ok(id_ >= 0)) {
+    id_ = -1;  // not closed: a collective close with a rank that has no file would hang
     throw RunError(std::string(mode == Mode::Create ? "cannot create" : "cannot open") +
                    " HDF5 file " + path);
   }
 }
 
 H5File::~H5File() {
-  if (id_ >= 0) H5Fclose(id_);
+  // While an error unwinds this rank, the others may be in another collective call: closing
+  // (collective under MPI-IO) would hang both. The error ends every rank (main.cpp) instead.
+  if (id_ >= 0 && !(parallel_ && std::uncaught_exceptions() > 0)) H5Fclose(id_);
+}
+
+bool H5File::all_ranks_ok(bool ok) const {
+  return parallel_ ? comm::min(ok ? 1 : 0) == 1 : ok;
 }
 
 void H5File::dataset_rows(const std::string& name, hid_t type, const void* data, hsize_t rows,
@@ -63,25 +72,31 @@ void H5File::dataset_rows(const std::string& name, hid_t type, const void* data,
     H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
   }
 #endif
+  // Every collective step only where every rank got through the one before (a full file
+  // system may fail one rank's part alone).
   const hid_t set =
       H5Dcreate2(id_, name.c_str(), type, file_space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status =
-      set < 0 ? -1 : H5Dwrite(set, type, memory_space, file_space, transfer, data);
-  if (set >= 0) H5Dclose(set);
+  const bool created = all_ranks_ok(set >= 0);
+  const bool written =
+      created && all_ranks_ok(H5Dwrite(set, type, memory_space, file_space, transfer, data) >= 0);
+  const bool closed = set >= 0 && created && all_ranks_ok(H5Dclose(set) >= 0);
   if (transfer != H5P_DEFAULT) H5Pclose(transfer);
   H5Sclose(memory_space);
   H5Sclose(file_space);
-  if (status < 0) throw RunError("cannot write dataset /" + name + " to " + path_);
+  if (!written || !closed) {
+    throw RunError("cannot write dataset /" + name + " to " + path_ + " (is the disk full?)");
+  }
 }
 
 void H5File::attribute(const std::string& name, double value) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attr =
       H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-  if (attr >= 0) H5Aclose(attr);
+  const bool created = all_ranks_ok(attr >= 0);
+  const bool written = created && all_ranks_ok(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value) >= 0);
+  if (attr >= 0 && created) H5Aclose(attr);
   H5Sclose(space);
-  if (status < 0) throw RunError("cannot write attribute " + name + " to " + path_);
+  if (!written) throw RunError("cannot write attribute " + name + " to " + path_);
 }
 
 void H5File::read(const std::string& name, hid_t type, void* data, hsize_t rows,
@@ -125,9 +140,9 @@ double H5File::read_attribute(const std::string& name) const {
 }
 
 void H5File::close() {
-  const herr_t status = H5Fclose(id_);
+  const bool closed = all_ranks_ok(H5Fclose(id_) >= 0);
   id_ = -1;
-  if (status < 0) throw RunError("cannot close HDF5 file " + path_);
+  if (!closed) throw RunError("cannot close HDF5 file " + path_ + " (is the disk full?)");
 }
 
 }  // namespace pdimpact::output

@@ -54,6 +54,22 @@ else
 fi
 touch "$out/checkpoint.h5"
 expect 2 "is the directory of the checkpoint" "$exe" run "$deck" --restart "$out/checkpoint.h5" --output "$out/"
+# Overrides from the command line: applied, and checked like the deck's own values.
+expect 0 'value="0 0 -10 m/s"' "$exe" check "$deck" --set "Impactor/Velocity=0 0 -10 m/s"
+expect 1 "Impactor/Velocty: unknown parameter; did you mean 'Velocity'?" \
+  "$exe" check "$deck" --set "Impactor/Velocty=0 0 -10 m/s"
+expect 1 "Output/Snapshots (from --set): int value 'ten' is not a whole number" \
+  "$exe" check "$deck" --set "Output/Snapshots=ten"
+expect 1 "Impactor/Velocity: unknown unit 'furlongs'" "$exe" check "$deck" --set "Impactor/Velocity=0 0 -1 furlongs"
+expect 2 "--set: give Path/Name=value" "$exe" check "$deck" --set "Impactor/Velocity"
+OMP_NUM_THREADS=2 timeout 120 "$exe" run "$deck" --output "$work/slow" \
+  --set "Impactor/Velocity=0 0 -10 m/s" --set "Output/Snapshots=1" >/dev/null 2>&1
+checked=$((checked + 1))
+if grep -q "^outcome: rebound" "$work/slow/summary.txt" 2>/dev/null; then
+  echo "ok   run --set: the tiny deck's ball at 10 m/s instead of 40 rebounds"
+else
+  echo "FAIL run --set: $(grep outcome "$work/slow/summary.txt" 2>&1)"; failures=$((failures + 1))
+fi
 # Accepted but maybe not meant: warned about in check (exit 0).
 sed 's|name="Length" type="string" value="20 mm"|name="Length" type="string" value="20.1 mm"|' \
   "$deck" >"$work/adjusted_spacing.xml"

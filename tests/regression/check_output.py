@@ -2,7 +2,8 @@
 """Must show 8: a shipped deck runs end to end through the CLI, and its output reads back:
 mesh.h5 and every snapshot hold the expected datasets and shapes, fields.xdmf references only
 datasets that exist with the dimensions it states, history.csv and summary.txt are complete, and
-no partial file is left.
+no partial file is left. Provenance: summary.txt's code_version is `pdimpact --version`'s, and
+deck_as_run.xml is the deck as run (a ParameterList that `pdimpact check` accepts).
 
 usage: check_output.py <pdimpact> <deck> <output directory> <expected snapshots>
 """
@@ -54,6 +55,12 @@ def main():
     assert len(rows) >= 2 and "kinetic_energy_J" in rows[0] and "broken_bonds" in rows[0]
     summary = dict(line.split(": ", 1) for line in open(os.path.join(out, "summary.txt")).read().splitlines())
     assert int(summary["nodes"]) == n and int(summary["steps"]) == int(float(rows[-1]["step"]))
+    version = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
+    assert version.stdout.strip() == "pdimpact " + summary["code_version"], (version.stdout, summary)
+    as_run = os.path.join(out, "deck_as_run.xml")
+    assert ET.parse(as_run).getroot().tag == "ParameterList"
+    subprocess.run([exe, "check", as_run], env=env, check=True, stdout=subprocess.DEVNULL,
+                   timeout=600)
     print(f"{n} nodes, {len(snaps)} snapshots, {items} XDMF data items verified, "
           f"{len(rows)} history rows")
     print("1 passed, 0 failed")

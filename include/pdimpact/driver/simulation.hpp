@@ -147,6 +147,7 @@ class Simulation {
 
   std::string file_;
   std::uint64_t physics_fingerprint_ = 0;  // input/deck_fingerprint.hpp, kept in checkpoints
+  std::string deck_xml_;                   // the deck as run, written to the output
   std::string title_;
   std::vector<std::string> warnings_;  // printed by check and at the start of a run
   MemoryEstimate memory_estimate_;

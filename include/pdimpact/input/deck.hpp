@@ -70,6 +70,10 @@ class Deck {
   Deck with_value(const std::string& path, const std::string& value, const Schema& schema) const;
   /// The same for an int parameter.
   Deck with_integer(const std::string& path, int value, const Schema& schema) const;
+  /// A copy with the parameter at `path` set from the text `value` (`pdimpact --set`): of the
+  /// type the deck gives it (every defaulted parameter is in a validated deck), else bool,
+  /// int, double or string as the text reads; checked like the deck's own values.
+  Deck with_override(const std::string& path, const std::string& value, const Schema& schema) const;
 
  private:
   Deck(Teuchos::RCP<Teuchos::ParameterList> list, std::string file)

@@ -11,6 +11,10 @@ namespace pdimpact::input {
 /// Throws InputError naming `file` and each offending entry's path, listing every problem.
 void check_deck_xml(const std::string& xml, const std::string& file);
 
+/// Why `value` is not a valid parameter value of the XML `type` (string, double, int, bool),
+/// by the rules above; "" when it is.
+std::string parameter_value_problem(const std::string& type, const std::string& value);
+
 /// Reads the deck file `path` into `text`; false, with the reason in `why` ("is a directory,
 /// not a deck file"), for what is not a regular file (a directory, a device such as /dev/zero),
 /// an empty file or one over 16 MiB (no deck comes near).

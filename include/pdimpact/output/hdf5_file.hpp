@@ -38,6 +38,8 @@ class H5File {
   std::string path_;
   hid_t id_ = -1;
   bool parallel_ = false;  // opened with MPI-IO by every rank
+  /// `ok` on every rank (collective when parallel_).
+  bool all_ranks_ok(bool ok) const;
 };
 
 }  // namespace pdimpact::output
