@@ -3,7 +3,7 @@
 // sigma in at least 90 % of 200 synthetic 30-shot series (nominal 95 %), and its V50 must be
 // unbiased to within its scatter. Profile-likelihood intervals are asymptotic: measured with
 // this design, sigma's covers 93-96 % at 30 shots, 87-89 % at 20 and 72-76 % at 12 (V50's
-// 89-94 % at all three), so short series understate sigma's uncertainty (README "V50").
+// 88-95 % at all three), so short series understate sigma's uncertainty (README "V50").
 // Edge cases: no overlap zone, one kind of outcome only.
 #include <gtest/gtest.h>
 

@@ -58,7 +58,7 @@
     <Parameter name="Length" type="string" value="1 in"/>
     <Parameter name="Mass" type="string" value="91 g"/>
     <!-- The contact penalty a tenth of the stiffest node's bond stiffness (5.77e7 N/m per
-         node): penetrations stay below 0.1 mm (3 % of the spacing) and the stable step grows
+         node): penetrations stay below 0.13 mm (3.6 % of the spacing) and the stable step grows
          from 1.33e-7 to 1.74e-7 s (1.31x fewer steps). At 350 ft/s this moved the residual
          velocity from 33.2 to 19.5 m/s, less than moving the impact point by 0.01 in did
          (17.5 m/s): README "Contact stiffness". -->
