@@ -53,7 +53,8 @@ ImpactorPath survey_impactor_path(const RigidImpactor& imp, const VectorField& x
       },
       ahead);
   path.nodes_inside = comm::sum(inside);
-  path.nodes_ahead = speed > 0 ? comm::sum(ahead) : 0;
+  path.moving = speed > 0;
+  path.nodes_ahead = path.moving ? comm::sum(ahead) : 0;
   path.deepest = comm::max(inside > 0 ? deepest : 0.0);
   return path;
 }

@@ -319,7 +319,7 @@ void Simulation::check_impactor_path(const input::Section& impactor) const {
             " nodes lie inside it, the deepest by " + units::format(path.deepest, units::kLength) +
             "; move it back from the target");
   }
-  if (path.nodes_ahead == 0) {
+  if (path.moving && path.nodes_ahead == 0) {  // at rest, it may be struck by a moving target
     impactor.fail("Velocity", "the impactor misses the target: no node lies in the " +
                                   units::format(path.sweep_radius, units::kLength) +
                                   " radius tube it sweeps from its Position along its Velocity; "

@@ -12,6 +12,7 @@ namespace pdimpact {
 struct ImpactorPath {
   std::int64_t nodes_inside = 0;  // reference positions inside the impactor's surface
   double deepest = 0;             // the largest of their depths [m]
+  bool moving = false;            // a non-zero velocity (an impactor at rest sweeps nothing)
   std::int64_t nodes_ahead = 0;   // in the swept tube, ahead of the impactor's rear
   double sweep_radius = 0;        // the tube's radius [m]
 };
