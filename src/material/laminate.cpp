@@ -153,6 +153,11 @@ std::vector<Ply> smear(const std::vector<Ply>& plies, int count) {
     top += plies[k].thickness;
   }
   total = top;
+  if (count > static_cast<int>(plies.size())) {
+    throw std::invalid_argument(
+        "the layup has " + std::to_string(plies.size()) + " plies, so " + std::to_string(count) +
+        " sublaminates cannot each hold one (at most " + std::to_string(plies.size()) + ")");
+  }
   if (count < static_cast<int>(by_angle.size())) {
     throw std::invalid_argument(std::to_string(count) + " sublaminates cannot hold the " +
                                 std::to_string(by_angle.size()) + " ply angles of the layup");
@@ -195,8 +200,13 @@ std::vector<Ply> smear(const std::vector<Ply>& plies, int count) {
     const auto& members = by_angle[s.key];
     const std::size_t n = members.size();
     if (static_cast<std::size_t>(s.groups) > n) {
-      throw std::invalid_argument("cannot split " + std::to_string(n) + " plies into " +
-                                  std::to_string(s.groups) + " sublaminates");
+      throw std::invalid_argument(
+          "the layup's " + std::to_string(n) + " plies at " +
+          std::to_string(std::lround(plies[members.front()].angle * 180 / kPi)) +
+          " deg would be split into " + std::to_string(s.groups) + " of its " +
+          std::to_string(count) +
+          " sublaminates (by thickness share): fewer sublaminates, "
+          "please");
     }
     std::size_t first = 0;
     for (int g = 0; g < s.groups; ++g) {
