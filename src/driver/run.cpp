@@ -101,6 +101,10 @@ RunSummary Simulation::run(std::ostream& log) {
   }
   log << std::endl;
   for (const auto& w : warnings_) log << "warning: " << w << std::endl;
+  // A restarted run that had been extended goes on to the same extended end (before the
+  // progress and snapshot schedules, which follow the end).
+  while (shot_ && step_ > total_steps_ && extend_undecided_shot(nullptr)) {
+  }
   timers_.reset();
   Progress progress(log, total_steps_, output_.progress_interval);
   // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
@@ -113,9 +117,6 @@ RunSummary Simulation::run(std::ostream& log) {
     ++snapshots_due;  // a restarted run keeps the schedule of the run it continues
   }
   Outcome outcome = Outcome::Undecided;
-  // A restarted run that had been extended goes on to the same extended end.
-  while (shot_ && step_ > total_steps_ && extend_undecided_shot(nullptr)) {
-  }
   bool extended = total_steps_ > end_steps_ && shot_;
   long snapshot_step = -1;
   if (output_.snapshots > 0) {
