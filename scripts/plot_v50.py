@@ -124,12 +124,25 @@ def damage_maps(directory, shots):
             x = m["coordinates"][...]
             names = [n for n in ("fiber_damage", "matrix_damage", "delamination") if n in f]
             fields = {n: f[n][...] for n in (names or ["damage"])}
+            held = (np.all(f["displacement"][...] == 0, axis=1)
+                    if "displacement" in f else np.zeros(len(x), dtype=bool))
         keys = np.round(x[:, :2], 9)
         unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+        inverse = inverse.ravel()
+        outside_clamp = ""
+        if "delamination" in fields and held.any():
+            # Columns whose nodes are all held (a clamp: displacement exactly 0) are left out.
+            clamped = np.ones(len(unique), dtype=bool)
+            np.logical_and.at(clamped, inverse, held)
+            delaminated = np.zeros(len(unique), dtype=bool)
+            np.logical_or.at(delaminated, inverse, fields["delamination"] > 0)
+            cell = np.min(np.diff(np.unique(unique[:, 0]))) ** 2
+            outside_clamp = (f", {np.count_nonzero(delaminated & ~clamped) * cell / 0.0254**2:.1f}"
+                             " in² outside the clamp")
         fig, axes = plt.subplots(1, len(fields), figsize=(4.6 * len(fields), 4.4), squeeze=False)
         for ax, (name, d) in zip(axes[0], fields.items()):
             top = np.zeros(len(unique))
-            np.maximum.at(top, inverse.ravel(), d)
+            np.maximum.at(top, inverse, d)
             sc = ax.scatter(unique[:, 0] / 0.0254, unique[:, 1] / 0.0254, c=top, s=3,
                             cmap="inferno", vmin=0, vmax=1, marker="s")
             fig.colorbar(sc, ax=ax, label=f"{name.replace('_', ' ')} (max through thickness)")
@@ -143,7 +156,8 @@ def damage_maps(directory, shots):
             if "damage_extent_x_m" in summary:
                 title += (f"; damage extent {float(summary['damage_extent_x_m']) / 0.0254:.1f} x "
                           f"{float(summary['damage_extent_y_m']) / 0.0254:.1f} in, delaminated "
-                          f"(projected) {float(summary['projected_delaminated_area_m2']) / 0.0254**2:.1f} in²")
+                          f"(projected) {float(summary['projected_delaminated_area_m2']) / 0.0254**2:.1f} in²"
+                          f"{outside_clamp}")
         fig.suptitle(title)
         save(fig, directory, f"damage_{s['directory']}.png")
 

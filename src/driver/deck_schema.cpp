@@ -92,7 +92,8 @@ input::SchemaPtr output_schema() {
                non_negative())
       .text("Fields",
             "Snapshot fields: any of displacement, velocity, force, damage (with laminate regions "
-            "also fiber_damage, matrix_damage and delamination: broken fractions by bond family)",
+            "damage also writes fiber_damage, matrix_damage and delamination: broken fractions "
+            "by bond family)",
             "displacement velocity damage")
       .integer("History Interval", "Steps between history rows", "10", at_least(1))
       .integer("Checkpoint Interval",

@@ -164,6 +164,7 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
     r.laminate = s.resolve("Laminate", names, "laminate");
     const LaminateDefinition& l = laminates[r.laminate];
     r.material = l.material;
+    r.layer_mix = l.mix;
     const int per = s.integer("Layers Per Sublaminate");
     double thickness = 0;
     for (const auto& sub : l.sublaminates) {

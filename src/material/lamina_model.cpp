@@ -14,6 +14,98 @@
 namespace pdimpact {
 
 namespace {
+
+struct InLayerBond {
+  std::uint8_t family;
+  double micromodulus, tension, compression;
+};
+
+/// A node layer's bond constants: a calibration per fibre angle of its mix (the one angle of a
+/// layer smeared by angle), and the layer-wide constants they give.
+struct LayerConstants {
+  struct Part {
+    double weight;  // thickness share
+    double angle;   // fibre angle in the layer's plane coordinates [rad]
+    lamina_model::BondConstants constants;
+  };
+  std::vector<Part> parts;
+  double dilatation = 0, normal = 0, shear13 = 0, shear23 = 0;  // shear axes: the frame's
+
+  LayerConstants() = default;
+  /// frame_angle: the axis the layer frame (and shear13) follows: the fibre of a one-angle layer.
+  LayerConstants(std::vector<Part> mix, double frame_angle) : parts(std::move(mix)) {
+    if (parts.size() == 1) {
+      const auto& c = parts[0].constants;
+      dilatation = c.dilatation;
+      normal = c.normal;
+      shear13 = c.shear13;
+      shear23 = c.shear23;
+      return;
+    }
+    // A mix of plies: the in-plane terms add (the plies strain together); through the thickness
+    // the plies are stacked, so their transverse shear compliances add (Reuss), each ply's
+    // shear along the frame's axes from its G13 along and G23 across its fibre. E33 is the
+    // same for every angle.
+    double compliance13 = 0, compliance23 = 0;
+    for (const auto& p : parts) {
+      const double c = std::cos(p.angle - frame_angle), s = std::sin(p.angle - frame_angle);
+      dilatation += p.weight * p.constants.dilatation;
+      compliance13 += p.weight / (p.constants.shear13 * c * c + p.constants.shear23 * s * s);
+      compliance23 += p.weight / (p.constants.shear13 * s * s + p.constants.shear23 * c * c);
+    }
+    normal = parts[0].constants.normal;
+    shear13 = 1 / compliance13;
+    shear23 = 1 / compliance23;
+  }
+
+  /// The in-layer bonds along (d0, d1) in plane coordinates: each ply of the mix adds its fibre
+  /// micromodulus C_f where the bond lies along its fibre, else its matrix one m0 + m2 cos^2 phi.
+  /// The fibre parts make a fibre bond (failing at the fibre strains) and the matrix parts a
+  /// matrix bond (failing at their limits: across a fibre e_mt0 / e_mc0, at 45 degrees
+  /// +-e_ms0/2, as they see half the engineering shear strain; averaged with the parts'
+  /// micromoduli as weights where plies differ). In a mixed layer a bond along one ply's fibre
+  /// also crosses the others', so it is stored twice, as a fibre and a matrix bond, and the
+  /// matrix cracks of the other plies can form without the fibres failing (a bond along no
+  /// fibre is stored as two halves). A one-angle layer has one bond per neighbour, either kind.
+  std::vector<InLayerBond> in_layer_bonds(double d0, double d1, const LaminaMaterial& mat) const {
+    const double length = std::hypot(d0, d1);
+    double fiber = 0, matrix = 0, tension = 0, compression = 0;  // sums of c, c e_t, c e_c
+    double part_tension = 0, part_compression = 0;               // the last matrix part's limits
+    int matrix_parts = 0;
+    for (const auto& p : parts) {
+      const double along = (d0 * std::cos(p.angle) + d1 * std::sin(p.angle)) / length;  // cos(phi)
+      if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
+        fiber += p.weight * p.constants.fiber;
+        continue;
+      }
+      const double c = p.weight * (p.constants.matrix0 + p.constants.matrix2 * along * along);
+      const bool across = std::fabs(along) < 0.5;  // 90 degrees to the fibre, else 45
+      part_tension = across ? mat.matrix_tension : 0.5 * mat.matrix_shear;
+      part_compression = across ? mat.matrix_compression : -0.5 * mat.matrix_shear;
+      matrix += c;
+      tension += c * part_tension;
+      compression += c * part_compression;
+      ++matrix_parts;
+    }
+    std::vector<InLayerBond> bonds;
+    if (fiber > 0) bonds.push_back({kFiberBond, fiber, mat.fiber_tension, mat.fiber_compression});
+    if (parts.size() == 1) {  // its limits themselves (c e / c would round them)
+      if (matrix_parts == 1) bonds.push_back({kMatrixBond, matrix, part_tension, part_compression});
+      return bonds;
+    }
+    const InLayerBond cracks{kMatrixBond, matrix, tension / matrix, compression / matrix};
+    if (fiber > 0) {
+      bonds.push_back(cracks);
+    } else {
+      // Every neighbour of a mixed layer holds two bonds: the dilatation and the layer
+      // gradient weigh each stored bond, and equal weights keep them those of the calibration.
+      bonds.push_back({cracks.family, 0.5 * matrix, cracks.tension, cracks.compression});
+      bonds.push_back(bonds.back());
+    }
+    return bonds;
+  }
+};
+
 /// The skin-stringer bondlines: each flange node of a hat's innermost layer paired with the
 /// nearest node (in x-y) of a laminate plate's top layer right below it, one pair per flange
 /// node, so one interply bond per dx^2 of bonded area. Returned as (min, max) node pairs.
@@ -138,7 +230,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
 
   LaminaModel model;
   // Calibrate each distinct layer geometry (spacing, thickness, fibre angle) once.
-  std::map<std::tuple<int, int>, lamina_model::Calibration> by_layer;
+  std::map<std::tuple<int, int>, LayerConstants> by_layer;
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const Region& g = regions[r];
     if (g.laminate < 0) continue;
@@ -147,23 +239,29 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     }
     std::map<std::pair<long, long>, lamina_model::Calibration> cache;
     for (int k = 0; k < g.counts[2]; ++k) {
-      const std::pair<long, long> key{std::lround(g.layer_thickness[k] * 1e12),
-                                      std::lround(g.layer_angle[k] * 1e9)};
-      if (!cache.count(key)) {
-        // The calibration works in the lattice's frame: the fibre relative to the lattice.
-        const lamina_model::FamilyGeometry family{g.spacing[0], g.layer_thickness[k], horizon,
-                                                  g.layer_angle[k] - g.lattice_angle};
-        const auto cal = lamina_model::calibrate(family, laminae[g.material]);
-        if (!cal.solved || !cal.positive || !cal.definite) {
-          throw InputError(file, "Regions/" + g.name,
-                           "layer " + std::to_string(k) + " (fibre " +
-                               std::to_string(g.layer_angle[k] * 180 / 3.14159265358979323846) +
-                               " deg) cannot be calibrated: " + cal.note);
+      std::vector<laminate::AngleShare> mix = g.layer_mix;
+      if (mix.empty()) mix.push_back({g.layer_angle[k], 1.0});
+      std::vector<LayerConstants::Part> parts;
+      for (const auto& share : mix) {
+        const std::pair<long, long> key{std::lround(g.layer_thickness[k] * 1e12),
+                                        std::lround(share.angle * 1e9)};
+        if (!cache.count(key)) {
+          // The calibration works in the lattice's frame: the fibre relative to the lattice.
+          const lamina_model::FamilyGeometry family{g.spacing[0], g.layer_thickness[k], horizon,
+                                                    share.angle - g.lattice_angle};
+          const auto cal = lamina_model::calibrate(family, laminae[g.material]);
+          if (!cal.solved || !cal.positive || !cal.definite) {
+            throw InputError(file, "Regions/" + g.name,
+                             "layer " + std::to_string(k) + " (fibre " +
+                                 std::to_string(share.angle * 180 / 3.14159265358979323846) +
+                                 " deg) cannot be calibrated: " + cal.note);
+          }
+          cache[key] = cal;
+          model.calibrations.push_back({g.name, k, cal});
         }
-        cache[key] = cal;
-        model.calibrations.push_back({g.name, k, cal});
+        parts.push_back({share.fraction, share.angle, cache[key].constants});
       }
-      by_layer[{static_cast<int>(r), k}] = cache[key];
+      by_layer[{static_cast<int>(r), k}] = LayerConstants(parts, g.layer_angle[k]);
     }
   }
 
@@ -171,7 +269,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
       eps0(n, 1), tau(n, 0), eta(n, 1);
   for (int i = 0; i < n; ++i) {
     if (layer(i) < 0) continue;
-    const auto& c = by_layer.at({region(i), layer(i)}).constants;
+    const auto& c = by_layer.at({region(i), layer(i)});
     k_node[i] = c.dilatation;
     s13[i] = c.shear13;
     s23[i] = c.shear23;
@@ -194,7 +292,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     new_offsets[i] = static_cast<std::int64_t>(new_neighbors.size());
     interply_begin[i] = new_offsets[i];
     if (layer(i) < 0) continue;
-    const auto& ci = by_layer.at({region(i), layer(i)}).constants;
+    const auto& ci = by_layer.at({region(i), layer(i)});
     const double dx = regions[region(i)].spacing[0];
     const LaminaMaterial& mat = laminae[regions[region(i)].material];
     // In-layer bonds first, then interply ones, so the kernels run two tight loops.
@@ -209,30 +307,29 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
         // In the layers' own plane coordinates: a curved layer is classified as if flat.
         const double d[2] = {ply(j, 0) - ply(i, 0), ply(j, 1) - ply(i, 1)};
         const double r = 1.0 / inv_length(b);
-        std::uint8_t f = 0;
-        double c = 0;
+        // Stores a bond i -> j of this neighbour pair.
+        auto keep = [&](std::uint8_t f, double c, double tension, double compression,
+                        double toughness_i, double toughness_ii) {
+          new_neighbors.push_back(j);
+          new_inv_length.push_back(inv_length(b));
+          micro.push_back(c);
+          family.push_back(f);
+          limit_t.push_back(tension);
+          limit_c.push_back(compression);
+          toughness_I.push_back(toughness_i);
+          toughness_II.push_back(toughness_ii);
+        };
         if (same_layer) {
-          const double along = (d[0] * fc[i] + d[1] * fs[i]) / std::hypot(d[0], d[1]);  // cos(phi)
-          if (std::fabs(std::fabs(along) - 1.0) < 1e-9) {
-            f = kFiberBond;
-            c = ci.fiber;
-            limit_t.push_back(mat.fiber_tension);
-            limit_c.push_back(mat.fiber_compression);
-          } else {
-            f = kMatrixBond;
-            c = ci.matrix0 + ci.matrix2 * along * along;
-            const bool across = std::fabs(along) < 0.5;  // 90 degrees to the fibre, else 45
-            limit_t.push_back(across ? mat.matrix_tension : 0.5 * mat.matrix_shear);
-            limit_c.push_back(across ? mat.matrix_compression : -0.5 * mat.matrix_shear);
+          for (const auto& bond : ci.in_layer_bonds(d[0], d[1], mat)) {
+            keep(bond.family, bond.micromodulus, bond.tension, bond.compression, 0, 0);
+            m_node[i] += r * r * volume(j);
           }
-          m_node[i] += r * r * volume(j);
         } else if (bonded_across || (std::abs(layer(j) - layer(i)) == 1 &&
                                      std::fabs(d[0]) < 1e-6 * dx && std::fabs(d[1]) < 1e-6 * dx)) {
-          f = kInterplyBond;
-          const auto& cj = by_layer.at({region(j), layer(j)}).constants;
+          const auto& cj = by_layer.at({region(j), layer(j)});
           // c_n = E33 / (dx^2 t^2) per layer; between layers of thicknesses t_i, t_j the gap's
           // stiffness E33 / gap per area needs E33 / (dx^2 t_i t_j): the geometric mean.
-          c = std::sqrt(ci.normal * cj.normal);
+          const double c = std::sqrt(ci.normal * cj.normal);
           // The cohesive law (interply_cohesive.hpp), one vertical pair per A = dx^2 of
           // interface: penalties K = c V_i V_j / (A |xi|) (E33 / t), onset at the effective
           // strengths, toughness G A.
@@ -249,21 +346,9 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
           strength[1] = std::max(strength[1], n_eff);
           strength[2] = std::min(strength[2], s_eff);
           strength[3] = std::max(strength[3], s_eff);
-          limit_t.push_back(n_eff * area / (c * vv));
-          limit_c.push_back(s_eff * area / vv);
-          toughness_I.push_back(mat.mode_I_toughness * area);
-          toughness_II.push_back(mat.mode_II_toughness * area);
-        } else {
-          continue;
+          keep(kInterplyBond, c, n_eff * area / (c * vv), s_eff * area / vv,
+               mat.mode_I_toughness * area, mat.mode_II_toughness * area);
         }
-        if (f != kInterplyBond) {
-          toughness_I.push_back(0);
-          toughness_II.push_back(0);
-        }
-        new_neighbors.push_back(j);
-        new_inv_length.push_back(inv_length(b));
-        micro.push_back(c);
-        family.push_back(f);
       }
     }
   }

@@ -228,6 +228,40 @@ std::vector<Ply> smear(const std::vector<Ply>& plies, int count) {
   return out;
 }
 
+std::vector<AngleShare> angle_shares(const std::vector<Ply>& plies) {
+  std::vector<AngleShare> shares;
+  std::vector<long> keys;
+  double total = 0;
+  for (const auto& p : plies) total += p.thickness;
+  for (const auto& p : plies) {
+    const long key = angle_key(p.angle);
+    const auto at = std::find(keys.begin(), keys.end(), key);
+    if (at == keys.end()) {
+      keys.push_back(key);
+      shares.push_back({p.angle, p.thickness / total});
+    } else {
+      shares[at - keys.begin()].fraction += p.thickness / total;
+    }
+  }
+  return shares;
+}
+
+std::vector<Ply> smear_homogeneous(const std::vector<Ply>& plies, int count) {
+  if (count < 1) throw std::invalid_argument("at least one sublaminate is needed");
+  double total = 0;
+  for (const auto& p : plies) total += p.thickness;
+  return std::vector<Ply>(count, Ply{0.0, total / count});
+}
+
+Stiffness homogeneous_stiffness(const Stiffness& plies) {
+  Stiffness s;
+  s.thickness = plies.thickness;
+  s.A = plies.A;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) s.D[a][b] = plies.A[a][b] * s.thickness * s.thickness / 12;
+  return s;
+}
+
 double relative_difference(const Matrix3& a, const Matrix3& b) {
   double diff = 0, scale = 0;
   for (int i = 0; i < 3; ++i) {

@@ -17,7 +17,14 @@ input::SchemaPtr laminate_schema() {
             "+-45 stands for 45/-45",
             "", true)
       .quantity("Ply Thickness", units::kLength, "Cured ply thickness", "", positive(), true)
-      .integer("Sublaminates", "Sublaminates the plies are smeared into", "8", at_least(1));
+      .integer("Sublaminates", "Sublaminates the plies are smeared into", "8", at_least(1))
+      .choice("Smearing",
+              "By Angle: each sublaminate holds plies of one angle (an angle's plies regrouped in "
+              "depth order; A exact, D not); Homogeneous: equal sublaminates, each the whole "
+              "layup's mix of angles (fibre bonds along every angle, weighted by its thickness "
+              "share), so each has A t/T and D = T^2/12 A, as the reference paper smears its "
+              "panels",
+              {"By Angle", "Homogeneous"}, "By Angle");
   return s;
 }
 
@@ -31,7 +38,12 @@ LaminateDefinition read_laminate(const input::Section& s,
   l.layup = s.text("Layup");
   try {
     l.plies = laminate::parse_layup(l.layup, s.quantity("Ply Thickness", units::kLength));
-    l.sublaminates = laminate::smear(l.plies, s.integer("Sublaminates"));
+    if (s.text("Smearing") == "Homogeneous") {
+      l.sublaminates = laminate::smear_homogeneous(l.plies, s.integer("Sublaminates"));
+      l.mix = laminate::angle_shares(l.plies);
+    } else {
+      l.sublaminates = laminate::smear(l.plies, s.integer("Sublaminates"));
+    }
   } catch (const std::invalid_argument& e) {
     s.fail("Layup", e.what());
   }
@@ -72,16 +84,30 @@ void print_stack(std::ostream& os, const laminate::Stiffness& s, const char* tit
 void print_laminate_report(std::ostream& os, const LaminateDefinition& l,
                            const LaminaMaterial& lamina) {
   const auto truth = laminate::laminate_stiffness(l.plies, lamina.in_plane());
-  const auto smeared = laminate::laminate_stiffness(l.sublaminates, lamina.in_plane());
+  const auto smeared = l.mix.empty()
+                           ? laminate::laminate_stiffness(l.sublaminates, lamina.in_plane())
+                           : laminate::homogeneous_stiffness(truth);
   os << "  laminate " << l.name << ": " << l.layup << ", " << l.plies.size() << " plies of "
      << lamina.name << "\n";
   print_stack(os, truth, "plies");
-  os << "    smeared into " << l.sublaminates.size() << " sublaminates (angle/thickness in):";
   char item[64];
-  for (const auto& p : l.sublaminates) {
-    std::snprintf(item, sizeof item, " %g/%.4g", std::round(p.angle * 180 / kPi * 1e3) / 1e3,
-                  p.thickness / 0.0254);
-    os << item;
+  if (l.mix.empty()) {
+    os << "    smeared by angle into " << l.sublaminates.size()
+       << " sublaminates (angle/thickness in):";
+    for (const auto& p : l.sublaminates) {
+      std::snprintf(item, sizeof item, " %g/%.4g", std::round(p.angle * 180 / kPi * 1e3) / 1e3,
+                    p.thickness / 0.0254);
+      os << item;
+    }
+  } else {
+    std::snprintf(item, sizeof item, "%.4g", l.sublaminates.front().thickness / 0.0254);
+    os << "    smeared homogeneously into " << l.sublaminates.size() << " sublaminates of " << item
+       << " in, each of the layup's angles (angle/thickness share):";
+    for (const auto& share : l.mix) {
+      std::snprintf(item, sizeof item, " %g/%.4g", std::round(share.angle * 180 / kPi * 1e3) / 1e3,
+                    share.fraction);
+      os << item;
+    }
   }
   os << "\n";
   print_stack(os, smeared, "sublaminates");

@@ -8,6 +8,11 @@
 // 2. Objectivity: a 30 degree rigid rotation plus translation gives forces below 1e-8 of those
 //    of a 1e-3 stretch.
 // 3. Linear momentum of a free, spinning, expanding laminate is conserved to round-off.
+// 4. Homogeneous smearing (each sublaminate the layup's mix of angles): an interior node under
+//    an in-plane strain stores 1/2 e.(A/T).e with A from classical lamination theory of the
+//    real plies (an independent route: laminate.cpp's ply sums), relative 1e-4 as in 1; its
+//    bonds along one ply's fibre are stored as a fibre and a matrix bond; forces stay the
+//    energy gradient and a rigid motion gives none.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +22,7 @@
 #include "deck_text.hpp"
 #include "lamina_test_support.hpp"
 #include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/material/laminate.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
 namespace pdimpact {
@@ -28,15 +34,17 @@ using test::param;
 constexpr double kPi = 3.14159265358979323846;
 
 std::string laminate_deck(const std::string& layup, const std::string& extra = "",
-                          const std::string& lattice_angle = "0") {
+                          const std::string& lattice_angle = "0",
+                          const std::string& smearing = "By Angle") {
   return list(
       "pdimpact",
       list("Discretization", param("Grid Spacing", "0.141 in") + param("Horizon", "2.015 dx")) +
           list("Materials", list("IM7", param("File", std::string(PDIMPACT_SOURCE_DIR) +
                                                           "/xml/materials/IM7_8552.xml"))) +
-          list("Laminates", list("stack", param("Material", "IM7") + param("Layup", layup) +
-                                              param("Ply Thickness", "0.0216 in") +
-                                              param("Sublaminates", "8", "int"))) +
+          list("Laminates",
+               list("stack", param("Material", "IM7") + param("Layup", layup) +
+                                 param("Ply Thickness", "0.0216 in") +
+                                 param("Sublaminates", "8", "int") + param("Smearing", smearing))) +
           list("Regions", list("panel", param("Shape", "Laminate") + param("Laminate", "stack") +
                                             param("Length", "2.82 in") + param("Width", "2.82 in") +
                                             param("Lattice Angle", lattice_angle, "double"))) +
@@ -113,6 +121,73 @@ TEST(LaminaModel, InteriorEnergyMatchesCalibratedStiffness) {
       for (int b = 0; b < 6; ++b) expected += 0.5 * v[a] * stiffness[a][b] * v[b];
     EXPECT_NEAR(hw(node) / expected, 1.0, 1e-4) << layup;
     std::printf("%s: W / (E:C:E/2) = %.7f\n", layup, hw(node) / expected);
+  }
+}
+
+TEST(LaminaModel, HomogeneousSublaminatesHaveTheLayupsInPlaneStiffness) {
+  for (const char* layup : {"[45/0/-45/90]s", "[0/0/45/90]s"}) {
+    Simulation sim(input::Deck::parse(laminate_deck(layup, "", "0", "Homogeneous"), "laminate.xml",
+                                      *deck_schema()));
+    const int node = centre_node(sim, 3);
+    const double e[3] = {2e-7, -1.5e-7, 1.6e-7};  // e_xx, e_yy, gamma_xy
+    deform(sim, [&](std::array<double, 3> p) {
+      return std::array<double, 3>{p[0] + e[0] * p[0] + 0.5 * e[2] * p[1],
+                                   p[1] + e[1] * p[1] + 0.5 * e[2] * p[0], p[2]};
+    });
+    ScalarField w("w", sim.nodes().count);
+    compute_lamina_energy_density(*sim.lamina(), sim.nodes().x, sim.bond_data().y,
+                                  sim.nodes().volume, w, sim.nodes().count);
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), w);
+    const laminate::LaminaElastic im7{22.05e6 * 6894.757, 1.355e6 * 6894.757, 0.356,
+                                      0.68e6 * 6894.757};
+    const auto clt = laminate::laminate_stiffness(laminate::parse_layup(layup, 1e-4), im7);
+    double expected = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) expected += 0.5 * e[a] * clt.A[a][b] / clt.thickness * e[b];
+    EXPECT_NEAR(hw(node) / expected, 1.0, 1e-4) << layup;
+    std::printf("%s homogeneous: W / (e.(A/T).e/2) = %.7f\n", layup, hw(node) / expected);
+
+    // The interior node's 12 in-layer neighbours each lie along a fibre of the QI mix: a fibre
+    // and a matrix bond each.
+    const auto& lam = *sim.lamina();
+    auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.offsets);
+    auto begin = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.interply_begin);
+    auto family = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.family);
+    int fibre = 0, matrix = 0;
+    for (auto b = offsets(node); b < begin(node); ++b) (family(b) == kFiberBond ? fibre : matrix)++;
+    std::printf("  interior node: %d fibre and %d matrix bonds, %d interply\n", fibre, matrix,
+                static_cast<int>(offsets(node + 1) - begin(node)));
+    if (std::string(layup) == "[45/0/-45/90]s") {
+      EXPECT_EQ(fibre, 12);
+      EXPECT_EQ(matrix, 12);
+    }
+  }
+}
+
+TEST(LaminaModel, HomogeneousSublaminatesAreObjectiveWithExactForces) {
+  Simulation sim(input::Deck::parse(laminate_deck("[0/0/45/90]s", "", "0", "Homogeneous"),
+                                    "laminate.xml", *deck_schema()));
+  deform(sim, [](std::array<double, 3> p) {
+    p[0] *= 1 + 1e-3;
+    return p;
+  });
+  const double reference = test::max_lamina_force(sim);
+  const double axis[3] = {1 / std::sqrt(3.0), -1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+  deform(sim, [&](std::array<double, 3> p) { return test::rigidly_moved(p, axis, 0.5, 0.01); });
+  EXPECT_LT(test::max_lamina_force(sim) / reference, 1e-8);
+  deform(sim, [&](std::array<double, 3> p) {
+    const double x = p[0] / 0.01, y = p[1] / 0.01;  // 1 cm units
+    return std::array<double, 3>{p[0] * (1 + 2e-3 + 3e-4 * x * y) + 2e-2 * p[2] * (1 + 0.5 * x),
+                                 p[1] * (1 - 1e-3) + 5e-4 * p[0] * x - 3e-2 * p[2],
+                                 p[2] * (1 + 4e-3) + 1e-3 * p[0] * (x - 0.5 * y)};
+  });
+  VectorField f("f", sim.nodes().count);
+  for (int pass = 0; pass < 2; ++pass) {  // as in ForcesAreTheEnergyGradient
+    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, sim.nodes().volume, f,
+                          sim.nodes().count);
+  }
+  for (int node : {centre_node(sim, 3), centre_node(sim, 0), 0}) {
+    test::expect_force_is_energy_gradient(*sim.lamina(), sim.nodes(), sim.bond_data().y, f, node);
   }
 }
 

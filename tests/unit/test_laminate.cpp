@@ -112,6 +112,42 @@ TEST(Laminate, StringerLayupSharesAndSmearing) {
               c.Ey / kMsi, c.Gxy / kMsi, c.nuxy);
 }
 
+TEST(Laminate, HomogeneousSmearingKeepsTheMixOfAngles) {
+  // The stringer's 12 plies into 8 equal sublaminates of 1.5 plies, each with the layup's
+  // shares: 0 deg 4/12, 45 and -45 3/12, 90 2/12. The shares' stiffness sum_k w_k Qbar_k T is
+  // the plies' A (a second route: a sum over angles, not plies), and D = T^2/12 A.
+  const auto plies = parse_layup("[45/-45/0/0/90/45/-45/90/0/0/-45/45]", kPly);
+  const auto shares = angle_shares(plies);
+  ASSERT_EQ(shares.size(), 4u);
+  const double expected[4][2] = {{45, 3 / 12.0}, {-45, 3 / 12.0}, {0, 4 / 12.0}, {90, 2 / 12.0}};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(shares[k].angle * 180 / kPi, expected[k][0], 1e-9);
+    EXPECT_NEAR(shares[k].fraction, expected[k][1], 1e-15);
+  }
+  const auto smeared = smear_homogeneous(plies, 8);
+  ASSERT_EQ(smeared.size(), 8u);
+  for (const auto& p : smeared) EXPECT_NEAR(p.thickness, 1.5 * kPly, 1e-15);
+  const Stiffness truth = laminate_stiffness(plies, kIM7);
+  Matrix3 mix{};
+  for (const auto& share : shares) {
+    const Matrix3 qb = rotated_stiffness(reduced_stiffness(kIM7), share.angle);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) mix[a][b] += share.fraction * qb[a][b] * truth.thickness;
+  }
+  EXPECT_LT(relative_difference(mix, truth.A), 1e-14);
+  const Stiffness h = homogeneous_stiffness(truth);
+  const double t2 = truth.thickness * truth.thickness;
+  EXPECT_NEAR(h.D[0][0], truth.A[0][0] * t2 / 12, 1e-14 * h.D[0][0]);
+  EXPECT_NEAR(h.D[0][2], truth.A[0][2] * t2 / 12, 1e-14 * h.D[0][0]);
+  EXPECT_THROW(smear_homogeneous(plies, 0), std::invalid_argument);
+  const Stiffness skin = laminate_stiffness(parse_layup("[45/0/-45/90]3s", kPly), kIM7);
+  std::printf(
+      "skin: D mismatch of T^2/12 A %.4f, of the by-angle smearing %.4f\n",
+      relative_difference(homogeneous_stiffness(skin).D, skin.D),
+      relative_difference(
+          laminate_stiffness(smear(parse_layup("[45/0/-45/90]3s", kPly), 8), kIM7).D, skin.D));
+}
+
 TEST(Laminate, LayupNotation) {
   EXPECT_EQ(parse_layup("[0/90]s", kPly).size(), 4u);
   const auto pm = parse_layup("[+-45/0]2", kPly);

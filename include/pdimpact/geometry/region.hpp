@@ -25,6 +25,9 @@ struct Region {
   // Laminate regions, per node layer from the top: thickness and fibre angle.
   std::vector<double> layer_thickness;
   std::vector<double> layer_angle;
+  // Homogeneously smeared laminates: every layer's mix of fibre angles (its layer_angle is 0,
+  // the frame's axis). Empty where each layer has the one fibre angle layer_angle.
+  std::vector<laminate::AngleShare> layer_mix;
   // Laminate regions on a lattice turned by lattice_angle about z [rad] (so that fibres at any
   // angle can lie along a lattice direction): the in-plane node positions of every layer, the
   // lattice points inside the plate's rectangle. Empty for axis-aligned lattices, which fill

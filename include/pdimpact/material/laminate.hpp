@@ -49,6 +49,21 @@ InPlaneConstants in_plane_constants(const Stiffness& s);
 /// symmetric). Throws std::invalid_argument when `count` is below the number of distinct angles.
 std::vector<Ply> smear(const std::vector<Ply>& plies, int count);
 
+/// A fibre angle's share of a laminate's thickness.
+struct AngleShare {
+  double angle = 0;     // [rad]
+  double fraction = 0;  // of the total thickness
+};
+/// The layup's distinct angles in order of first appearance, with their thickness fractions.
+std::vector<AngleShare> angle_shares(const std::vector<Ply>& plies);
+/// `count` equal sublaminates of the whole stack's thickness, each (in the model) of the whole
+/// layup's mix of angles, so that each has A t / T and the stack D = T^2/12 A (the reference
+/// paper's "8 plies of identical total thickness T and identical A matrix ... smeared D"). Their
+/// angle is 0: the layer frame's reference axis. Throws std::invalid_argument when count < 1.
+std::vector<Ply> smear_homogeneous(const std::vector<Ply>& plies, int count);
+/// A, B, D of a homogeneous plate with the plies' A and thickness: B = 0, D = T^2/12 A.
+Stiffness homogeneous_stiffness(const Stiffness& plies);
+
 Matrix3 invert(const Matrix3& m);
 /// max |a_ij - b_ij| / max |b_ij|.
 double relative_difference(const Matrix3& a, const Matrix3& b);

@@ -18,6 +18,9 @@ struct LaminateDefinition {
   int material = 0;                         // index into the lamina materials
   std::vector<laminate::Ply> plies;         // the real stack, top down
   std::vector<laminate::Ply> sublaminates;  // the smeared stack the model discretises
+  // Smearing = Homogeneous: every sublaminate is the layup's mix of angles (its sublaminates'
+  // angle is then 0, the layer frame's axis). Empty for By Angle (one angle per sublaminate).
+  std::vector<laminate::AngleShare> mix;
 };
 
 input::SchemaPtr laminate_schema();
