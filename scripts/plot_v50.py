@@ -164,11 +164,12 @@ def damage_maps(directory, shots):
 
 def energy_plots(directory, shots):
     """Each shot's energies from history.csv: panel kinetic and strain, the rate term's viscous
-    dissipation, the impactor's kinetic, contact and short-range energies, and the rest of the
-    impact energy: what bond breakage dissipated (the history does not count it) plus the
-    integration's error."""
+    dissipation, what bond breakage dissipated (laminates), the impactor's kinetic, contact and
+    short-range energies, and the rest of the impact energy: the integration's error (and, in
+    histories without a breakage column, the breakage)."""
     parts = [("kinetic_energy_J", "panel kinetic"), ("strain_energy_J", "strain"),
              ("viscous_dissipation_J", "viscous (rate term)"),
+             ("breakage_dissipation_J", "bond breakage (dissipated)"),
              ("impactor_kinetic_energy_J", "impactor kinetic"), ("contact_energy_J", "contact"),
              ("short_range_energy_J", "short-range")]
     for s in shots:
@@ -183,7 +184,9 @@ def energy_plots(directory, shots):
                 e = np.array([float(r[key]) for r in rows])
                 total += e
                 ax.plot(t, e, label=label)
-        ax.plot(t, total[0] - total, "k--", label="rest: bond breakage (not counted) + error")
+        rest = ("rest: the integration's error" if "breakage_dissipation_J" in rows[0]
+                else "rest: bond breakage (not counted) + error")
+        ax.plot(t, total[0] - total, "k--", label=rest)
         ax.set_xlabel("time [us]")
         ax.set_ylabel("energy [J]")
         ax.set_title(f"{float(s['impact_velocity_ft_s']):.0f} ft/s ({s['outcome']}): energy balance",

@@ -36,16 +36,17 @@ void print_lamina_calibration(std::ostream& os, const LaminaModel& model) {
     const auto& a = c.achieved;
     const auto& t = c.target;
     char line[400];
-    std::snprintf(
-        line, sizeof line,
-        "  lamina calibration, region %s layer %d: C_f %.4g, C_m %.4g + %.4g cos^2, k %.4g "
-        "Pa, c_n %.4g, c_s %.4g / %.4g N/m^6\n    achieved / target: E11 %.4f, E22 %.4f, "
-        "nu12 %.4f, G12 %.4f, E33 %.4f, G13 %.4f, G23 %.4f; nu13 %.3f, nu23 %.3f "
-        "(model form: 0)\n",
-        r.region.c_str(), r.layer, c.constants.fiber, c.constants.matrix0, c.constants.matrix2,
-        c.constants.dilatation, c.constants.normal, c.constants.shear13, c.constants.shear23,
-        a.E11 / t.E11, a.E22 / t.E22, a.nu12 / t.nu12, a.G12 / t.G12, a.E33 / t.E33, a.G13 / t.G13,
-        a.G23 / t.G23, a.nu13, a.nu23);
+    std::snprintf(line, sizeof line,
+                  "  lamina calibration, region %s layer %d, fibre %g deg: C_f %.4g, C_m %.4g + "
+                  "%.4g cos^2, k %.4g "
+                  "Pa, c_n %.4g, c_s %.4g / %.4g N/m^6\n    achieved / target: E11 %.4f, E22 %.4f, "
+                  "nu12 %.4f, G12 %.4f, E33 %.4f, G13 %.4f, G23 %.4f; nu13 %.3f, nu23 %.3f "
+                  "(model form: 0)\n",
+                  r.region.c_str(), r.layer, r.fiber_angle_deg, c.constants.fiber,
+                  c.constants.matrix0, c.constants.matrix2, c.constants.dilatation,
+                  c.constants.normal, c.constants.shear13, c.constants.shear23, a.E11 / t.E11,
+                  a.E22 / t.E22, a.nu12 / t.nu12, a.G12 / t.G12, a.E33 / t.E33, a.G13 / t.G13,
+                  a.G23 / t.G23, a.nu13, a.nu23);
     os << line;
   }
   if (model.normal_strength_max > 0) {

@@ -38,6 +38,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
     damage_block = collect_rows(damage.data(), 1, partition_.global_bonds(), global_stored_bonds_);
   }
   const double dissipation = viscous_dissipation();  // collective
+  const double breakage = breakage_dissipation();    // collective
   output::write_atomically_together(path, [&](const std::string& temporary) {
     output::H5File file(temporary, output::H5File::Mode::Create, true);
     file.attribute("step", static_cast<double>(step_));
@@ -46,6 +47,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
     file.attribute("nodes", global_nodes_);
     file.attribute("stored_bonds", static_cast<double>(global_stored_bonds_));
     file.attribute("viscous_dissipation", dissipation);
+    file.attribute("breakage_dissipation", breakage);
     file.attribute("physics_fingerprint", static_cast<double>(physics_fingerprint_));
     for (int k = 0; k < 4; ++k) {
       file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
@@ -138,6 +140,10 @@ void Simulation::restore_checkpoint(const std::string& path) {
   time_ = file.read_attribute("time");
   if (viscous_)
     viscous_->set_dissipated(rank == 0 ? file.read_attribute("viscous_dissipation") : 0);
+  if (lamina_) {
+    Kokkos::deep_copy(lamina_->breakage_energy, 0.0);
+    lamina_->breakage_energy_before = rank == 0 ? file.read_attribute("breakage_dissipation") : 0;
+  }
   if (step_ >= total_steps_) {
     throw RunError(path + " is at step " + std::to_string(step_) +
                    ", not before the deck's last (" + std::to_string(total_steps_) + ")");

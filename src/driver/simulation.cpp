@@ -435,6 +435,16 @@ double Simulation::viscous_dissipation() const {
   return viscous_ ? comm::sum(viscous_->dissipated()) : 0.0;
 }
 
+double Simulation::breakage_dissipation() const {
+  if (!lamina_) return 0.0;
+  const ScalarField energy = lamina_->breakage_energy;
+  double local = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::breakage_dissipation", NodeRange(0, nodes_.owned),
+      KOKKOS_LAMBDA(int i, double& sum) { sum += energy(i); }, local);
+  return comm::sum(local + lamina_->breakage_energy_before);
+}
+
 VectorField Simulation::free_components() const {
   VectorField free("pdimpact::free_components", nodes_.count);
   Kokkos::deep_copy(free, 1.0);
@@ -507,9 +517,9 @@ std::size_t Simulation::node_bytes() const {
   bytes += bonds_.offsets.span() * sizeof(std::int64_t);
   if (lamina_) {
     const LaminaModel& m = *lamina_;
-    for (const auto& v :
-         {m.dilatation, m.weighted_volume, m.shear13, m.shear23, m.fiber_cos, m.fiber_sin,
-          m.softening, m.rate_time, m.mixed_mode_exponent, m.theta, m.dilatation_term}) {
+    for (const auto& v : {m.dilatation, m.weighted_volume, m.shear13, m.shear23, m.fiber_cos,
+                          m.fiber_sin, m.softening, m.rate_time, m.mixed_mode_exponent, m.theta,
+                          m.dilatation_term, m.breakage_energy}) {
       bytes += v.span() * sizeof(double);
     }
     bytes += (m.layer.span() + m.frame_stress.span()) * sizeof(double) +
@@ -539,6 +549,7 @@ std::vector<std::string> Simulation::history_columns() const {
       "step", "time_s", "kinetic_energy_J", "strain_energy_J", "total_energy_J", "broken_bonds"};
   if (short_range_) c.push_back("short_range_energy_J");
   if (viscous_) c.push_back("viscous_dissipation_J");
+  if (lamina_) c.push_back("breakage_dissipation_J");
   if (impactor_) {
     for (const char* name :
          {"impactor_x_m", "impactor_y_m", "impactor_z_m", "impactor_vx_m_s", "impactor_vy_m_s",
@@ -565,14 +576,16 @@ std::vector<double> Simulation::history_row() const {
       impactor_ ? impactor_->kinetic_energy() + impactor_->contact_energy : 0.0;
   const double overlap = short_range_energy();
   const double viscous = viscous_dissipation();
+  const double breakage = breakage_dissipation();
   std::vector<double> row = {static_cast<double>(step_),
                              time_,
                              kinetic,
                              strain,
-                             kinetic + strain + impactor_energy + overlap + viscous,
+                             kinetic + strain + impactor_energy + overlap + viscous + breakage,
                              static_cast<double>(broken_bonds())};
   if (short_range_) row.push_back(overlap);
   if (viscous_) row.push_back(viscous);
+  if (lamina_) row.push_back(breakage);
   if (impactor_) {
     const RigidImpactor& m = *impactor_;
     for (double value :

@@ -257,7 +257,8 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
                                  " deg) cannot be calibrated: " + cal.note);
           }
           cache[key] = cal;
-          model.calibrations.push_back({g.name, k, cal});
+          model.calibrations.push_back(
+              {g.name, k, std::round(share.angle * 180 / 3.14159265358979323846 * 1e6) / 1e6, cal});
         }
         parts.push_back({share.fraction, share.angle, cache[key].constants});
       }
@@ -408,6 +409,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     model.shear_strength_min = strength[2];
     model.shear_strength_max = strength[3];
   }
+  model.breakage_energy = ScalarField("pdimpact::lamina_breakage_energy", n);
   model.theta = ScalarField("pdimpact::lamina_theta", n);
   model.dilatation_term = ScalarField("pdimpact::lamina_dilatation_term", n);
   model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });

@@ -20,10 +20,10 @@ input::SchemaPtr laminate_schema() {
       .integer("Sublaminates", "Sublaminates the plies are smeared into", "8", at_least(1))
       .choice("Smearing",
               "By Angle: each sublaminate holds plies of one angle (an angle's plies regrouped in "
-              "depth order; A exact, D not); Homogeneous: equal sublaminates, each the whole "
-              "layup's mix of angles (fibre bonds along every angle, weighted by its thickness "
-              "share), so each has A t/T and D = T^2/12 A, as the reference paper smears its "
-              "panels",
+              "depth order; A exact, D not; with as many sublaminates as plies, the ply-by-ply "
+              "model); Homogeneous: equal sublaminates, each the whole layup's mix of angles "
+              "(fibre bonds along every angle, weighted by its thickness share), so each has "
+              "A t/T and D = T^2/12 A, as the reference paper smears its panels",
               {"By Angle", "Homogeneous"}, "By Angle");
   return s;
 }

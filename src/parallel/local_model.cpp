@@ -93,9 +93,9 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   m.limit_tension = take_rows(model.limit_tension, bond_of);
   m.limit_compression = take_rows(model.limit_compression, bond_of);
   m.interply_damage = take_rows(model.interply_damage, bond_of);
-  for (ScalarField* f :
-       {&m.dilatation, &m.weighted_volume, &m.shear13, &m.shear23, &m.fiber_cos, &m.fiber_sin,
-        &m.softening, &m.rate_time, &m.mixed_mode_exponent, &m.theta, &m.dilatation_term}) {
+  for (ScalarField* f : {&m.dilatation, &m.weighted_volume, &m.shear13, &m.shear23, &m.fiber_cos,
+                         &m.fiber_sin, &m.softening, &m.rate_time, &m.mixed_mode_exponent, &m.theta,
+                         &m.dilatation_term, &m.breakage_energy}) {
     *f = take_rows(*f, rows);
   }
   m.ply = take_rows(model.ply, rows);

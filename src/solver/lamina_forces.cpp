@@ -12,6 +12,8 @@ namespace {
 /// Slot of a pair's damage after pass 2a in LaminaModel::pair_result (after force and frame
 /// derivatives).
 constexpr int kPairDamage = 9;
+/// The broken flag of an in-layer bond pass 3 has just broken, until account_breakage counts it.
+constexpr std::uint8_t kBreaking = 2;
 
 /// Everything a lamina kernel reads, captured by value.
 struct LaminaView {
@@ -159,18 +161,19 @@ struct LaminaView {
 
   /// Pass 2a for node i: each of its interply pairs this rank computes (the ones with j higher,
   /// and those with a ghost j, which another rank owns), oriented from the lower global id.
+  /// Adds the pairs' cohesive dissipation to i's breakage energy: a pair with a ghost end is
+  /// computed by both ranks, so each counts half.
   KOKKOS_INLINE_FUNCTION void interply_pairs(int i) const {
+    double dissipated = 0;
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
       const int j = m.bonds.neighbors(b);
       if (m.bonds.broken(b)) continue;
       const bool from_i = lower(i, j);
       if (!from_i && j < m.owned) continue;  // j computes it
-      if (from_i) {
-        pair(i, j, b, pair_of(i, b));
-      } else {
-        pair(j, i, b, pair_of(i, b));
-      }
+      const double share = j < m.owned ? 1.0 : 0.5;
+      dissipated += share * (from_i ? pair(i, j, b, pair_of(i, b)) : pair(j, i, b, pair_of(i, b)));
     }
+    if (dissipated != 0) m.breakage_energy(i) += dissipated;
   }
 
   /// One interply pair lo -> hi (global ids lo < hi; b one copy of its bond): normal c_n eps
@@ -179,7 +182,9 @@ struct LaminaView {
   /// V_lo V_hi, g (force density on lo: g V_hi; on hi: -g V_lo), dE/d(t_lo + t_hi),
   /// dE/d(n_lo + n_hi) (at fixed d the shear energy E_p = (1 - d) gamma . S gamma |xi| V_lo V_hi
   /// / 2 has dE/dR = V_lo V_hi Y (x) tau, tau softened, the same from both ends) and d.
-  KOKKOS_INLINE_FUNCTION void pair(int lo, int hi, std::int64_t b, int pair) const {
+  /// Returns the energy the damage's growth released at these positions [J] (all the pair
+  /// held, compression included, where it breaks).
+  KOKKOS_INLINE_FUNCTION double pair(int lo, int hi, std::int64_t b, int pair) const {
     double yy[3];
     for (int d = 0; d < 3; ++d) yy[d] = y(hi, d) - y(lo, d);
     const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
@@ -187,7 +192,7 @@ struct LaminaView {
     for (int k = 0; k < 9; ++k) out[k] = 0;
     const double previous = m.interply_damage(b);  // the same at both copies
     out[kPairDamage] = previous;
-    if (!(r > 0)) return;
+    if (!(r > 0)) return 0;
     const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
     const layer_frame::PairFrame p = pair_frame(lo, hi);
     double gamma[3], tau[3];
@@ -203,11 +208,15 @@ struct LaminaView {
         (gamma[0] * tau[0] + gamma[1] * tau[1]) * bond_volumes, m.interply_toughness(pair, 0),
         m.interply_toughness(pair, 1),
         0.5 * (m.mixed_mode_exponent(lo) + m.mixed_mode_exponent(hi)));
+    // The pair's energy: (c eps^2 (1 - d on opening) + (1 - d) gamma . tau) |xi| V_lo V_hi / 2.
+    const double opening_and_shear =
+        (c * opening * opening + gamma[0] * tau[0] + gamma[1] * tau[1]) * bond_volumes;
     if (d >= 1) {
       m.bonds.broken(b) = 1;
       m.pair_broken(pair) = 1;
       out[kPairDamage] = 1;
-      return;
+      const double closing = eps < 0 ? c * eps * eps * bond_volumes : 0.0;
+      return (1 - previous) * opening_and_shear + closing;
     }
     out[kPairDamage] = d;
     // Opening and shear soften; compression does not.
@@ -222,6 +231,7 @@ struct LaminaView {
       gw[d] = vi * vj * tau[1] * yy[d];
     }
     layer_frame::pair_frame_adjoint(p, gu, gw, out + 3, out + 6);
+    return (d - previous) * opening_and_shear;
   }
 
   /// Pass 2b for node i: sums its pairs' forces into `force` and their frame derivatives into
@@ -291,7 +301,7 @@ struct LaminaView {
       // Irreversible failure; both copies of the bond see the same strain and limits.
       const bool was_broken = broken[b];
       const bool alive = !was_broken & (eps <= limit_t[b]) & (eps >= limit_c[b]) & (r > 0);
-      if (!alive & !was_broken) broken[b] = 1;
+      if (!alive & !was_broken) broken[b] = kBreaking;
       const double soft = (family[b] == kMatrixBond) & (eps > 0) ? eps * inv_e0 : 0.0;
       const double stress = micro[b] * eps * il + (ai + dterm[j]) * (1.0 + soft);
       const double scale = alive ? vol[j] * stress / ((1.0 + eps) * (1.0 + soft)) : 0.0;
@@ -310,6 +320,36 @@ struct LaminaView {
     force(i, 0) += f0;
     force(i, 1) += f1;
     force(i, 2) += f2;
+    account_breakage(i);
+  }
+
+  /// After pass 3 for node i: the bonds it broke this step (marked kBreaking) are marked broken
+  /// and what they held at their failure strain e_f is added to its breakage energy: each copy
+  /// half the bond's energy |xi| V_i V_j w(e_f) / 2, and the drop of the node's dilatation
+  /// energy k theta^2 V_i / 2 as theta loses their part (2 / m) |xi|^2 e_f V_j. At e_f, not at
+  /// the step's strain past it: velocity Verlet loses what the bond held at the step before
+  /// plus half its force's work over the step, |xi| V_i V_j c e_(n-1) e_n / 2, whose mean over
+  /// where e_f falls in the step is w(e_f) to O(de^2) (the step's strain increment de); at e_n
+  /// the balance would be off by about de / e_f of the energy broken.
+  KOKKOS_INLINE_FUNCTION void account_breakage(int i) const {
+    double lost = 0, dil = 0;
+    bool any = false;
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+      if (m.bonds.broken(b) != kBreaking) continue;
+      any = true;
+      m.bonds.broken(b) = 1;
+      const Bond s = bond(i, b);
+      const double failure =
+          s.eps > m.limit_tension(b) ? m.limit_tension(b) : m.limit_compression(b);
+      const double vj = volume(s.j);
+      lost += 0.5 * in_layer_potential(b, i, failure) * s.length * vj;
+      dil += s.length * s.length * failure * vj;
+    }
+    if (!any) return;
+    const double mi = m.weighted_volume(i), theta = m.theta(i);
+    const double after = mi > 0 ? theta - 2.0 * dil / mi : 0.0;
+    m.breakage_energy(i) +=
+        volume(i) * (lost + 0.5 * m.dilatation(i) * (theta * theta - after * after));
   }
 
   KOKKOS_INLINE_FUNCTION double energy_density(int i) const {

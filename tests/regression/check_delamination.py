@@ -6,7 +6,8 @@ v its prescribed velocity; trapezoidal rule over the history rows), less the str
 energy the run still holds at the end beyond its start. Per interface area (nodes per layer x
 dx^2, each node standing for one dx^2 cell of the interface) it must equal G_Ic = 1.14 or
 G_IIc = 3.52 in-lbf/in^2 (Table 1) within 10 % (the issue's tolerance). The summary's
-delaminated area and the last snapshot's per-family damage fields must agree with it.
+delaminated area and the last snapshot's per-family damage fields must agree with it, and so
+must history.csv's breakage_dissipation_J (the kernel's own count) within 1 %.
 
 usage: check_delamination.py <pdimpact> <deck> <output directory> <G in in-lbf/in^2>
 """
@@ -64,6 +65,12 @@ def main():
         assert np.all(f["delamination"][...] == 1), "delamination field is not 1 everywhere"
         assert np.all(f["fiber_damage"][...] == 0) and np.all(f["matrix_damage"][...] == 0)
     assert abs(ratio - 1) < 0.10, "dissipated energy off by more than 10 %"
+    # The kernel's own count of what the cohesive law dissipated (history.csv), against the
+    # supports' work less what the run holds: 1 % (the work's trapezoidal rule over the rows).
+    counted = column("breakage_dissipation_J")[-1]
+    print(f"breakage_dissipation_J {counted:.6e} J, work-based {dissipated:.6e} J, ratio "
+          f"{counted / dissipated:.5f}")
+    assert abs(counted / dissipated - 1) < 0.01, "breakage dissipation off the work by over 1 %"
     print("1 passed, 0 failed")
 
 

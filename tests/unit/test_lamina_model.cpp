@@ -13,6 +13,13 @@
 //    real plies (an independent route: laminate.cpp's ply sums), relative 1e-4 as in 1; its
 //    bonds along one ply's fibre are stored as a fibre and a matrix bond; forces stay the
 //    energy gradient and a rigid motion gives none.
+// 5. The energy balance with breakage: a free plate torn apart in its plane by an initial
+//    velocity field (6000/s along x, -2000/s along y) breaks fibre and matrix bonds; kinetic +
+//    strain + breakage dissipation (+ viscous, with the rate term) stays the initial kinetic
+//    energy within 2e-3 (velocity Verlet's own error at these rates is ~5e-4 without breakage;
+//    a bond broken past its limit adds O((de/e_f)^2), see account_breakage; measured 4e-5 and
+//    7e-4), while the breakage part is over 30 % of it, so that leaving it out fails. (The cohesive
+//    law's count is checked against the supports' work in cli_delamination_mode_I/II.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,6 +60,15 @@ std::string laminate_deck(const std::string& layup, const std::string& extra = "
 }
 
 using test::deform;
+
+/// Deck lists giving every node the velocity v0 + G x.
+std::string initial_velocity(const std::string& velocity, const std::string& gradient) {
+  return list("Node Sets", list("all", param("Shape", "All"))) +
+         list(
+             "Boundary Conditions",
+             list("field", param("Type", "Initial Velocity") + param("Node Set", "all") +
+                               param("Velocity", velocity) + param("Velocity Gradient", gradient)));
+}
 
 /// Index of the node nearest the plate's centre in node layer `layer`.
 int centre_node(const Simulation& sim, int layer) {
@@ -191,6 +207,27 @@ TEST(LaminaModel, HomogeneousSublaminatesAreObjectiveWithExactForces) {
   }
 }
 
+TEST(LaminaModel, EnergyBalanceClosesWithBreakage) {
+  const std::string burst = initial_velocity("0 0 0 m/s", "6000 0 0  0 -2000 0  0 0 0 1/s");
+  for (const char* rate : {"0 s", "0.05 us"}) {
+    const std::string deck = laminate_deck("[0/0/45/90]s", burst, "0", "Homogeneous");
+    Simulation sim(input::Deck::parse(deck, "laminate.xml", *deck_schema())
+                       .with_value("Materials/IM7/Rate Time", rate, *deck_schema()));
+    const double initial = sim.kinetic_energy() + sim.strain_energy();
+    for (int s = 0; s < 200; ++s) sim.step();
+    const double breakage = sim.breakage_dissipation();
+    const double total =
+        sim.kinetic_energy() + sim.strain_energy() + breakage + sim.viscous_dissipation();
+    std::printf(
+        "rate time %s: initial %.6g J, broken bonds %lld, breakage %.4g J (%.1f %%), "
+        "viscous %.4g J, balance error %.2e\n",
+        rate, initial, static_cast<long long>(sim.broken_bonds()), breakage,
+        100 * breakage / initial, sim.viscous_dissipation(), total / initial - 1);
+    EXPECT_GT(breakage, 0.3 * initial) << rate;
+    EXPECT_NEAR(total / initial, 1.0, 2e-3) << rate;
+  }
+}
+
 TEST(LaminaModel, RigidRotationGivesNoForce) {
   Simulation sim(
       input::Deck::parse(laminate_deck("[45/0/-45/90]s"), "laminate.xml", *deck_schema()));
@@ -207,12 +244,7 @@ TEST(LaminaModel, RigidRotationGivesNoForce) {
 }
 
 TEST(LaminaModel, MomentumOfFreeLaminate) {
-  const std::string kick =
-      list("Node Sets", list("all", param("Shape", "All"))) +
-      list("Boundary Conditions",
-           list("kick", param("Type", "Initial Velocity") + param("Node Set", "all") +
-                            param("Velocity", "1 -2 3 m/s") +
-                            param("Velocity Gradient", "50 -400 30  400 -20 10  5 60 80 1/s")));
+  const std::string kick = initial_velocity("1 -2 3 m/s", "50 -400 30  400 -20 10  5 60 80 1/s");
   Simulation sim(
       input::Deck::parse(laminate_deck("[45/0/-45/90]s", kick), "laminate.xml", *deck_schema()));
   const auto p0 = sim.linear_momentum();

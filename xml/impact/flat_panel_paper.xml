@@ -1,6 +1,7 @@
 <!-- The reference paper's unconfigured (flat) panel at the paper's resolution: IM7/8552 skin
-     [45/0/-45/90]3s (24 plies of 0.0072 in = 0.1728 in) smeared into 8 sublaminates, 0.141 in
-     in-plane spacing, horizon 2.015 dx, struck at its centre by the 2.0 in, 91 g aluminium
+     [45/0/-45/90]3s (24 plies of 0.0072 in = 0.1728 in) smeared into 8 sublaminates, each
+     homogeneous (the layup's mix of angles: A/8 each, D = T^2/12 A, as the paper describes; by
+     angle, 3-ply blocks of one angle split along a +45 band to the frame), 0.141 in in-plane spacing, horizon 2.015 dx, struck at its centre by the 2.0 in, 91 g aluminium
      projectile (hemispherical nose). Modelled extent: 106 x 106 spacings (14.946 in square, 8 node
      layers: 89,888 nodes), the nodes outside a 14.1 in window held fixed as under the picture frame.
      The paper gives neither the frame's window nor its modelled extent; this extent is chosen so
@@ -27,6 +28,7 @@
       <Parameter name="Layup" type="string" value="[45/0/-45/90]3s"/>
       <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
       <Parameter name="Sublaminates" type="int" value="8"/>
+      <Parameter name="Smearing" type="string" value="Homogeneous"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Regions">

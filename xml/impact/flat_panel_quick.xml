@@ -1,6 +1,6 @@
 <!-- Quick composite impact deck (the default run and the tests): the flat panel of
      flat_panel_paper.xml scaled down to run in seconds. The same IM7/8552 [45/0/-45/90]3s skin
-     in 8 sublaminates at the paper's 0.141 in spacing, 30 x 30 spacings (4.23 in square,
+     in 8 homogeneous sublaminates at the paper's 0.141 in spacing, 30 x 30 spacings (4.23 in square,
      7,200 nodes) held outside a 3.67 in window; a 1 in hemispherical-nosed projectile of 11.4 g
      (the paper's 91 g scaled with its volume). The rate term is off here (its explicit-step cost
      would triple the run). -->
@@ -21,6 +21,7 @@
       <Parameter name="Layup" type="string" value="[45/0/-45/90]3s"/>
       <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
       <Parameter name="Sublaminates" type="int" value="8"/>
+      <Parameter name="Smearing" type="string" value="Homogeneous"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Regions">

@@ -5,10 +5,11 @@
      high, 5.4 in wide, 1.4 in flanges, 1.2 in crown, 0.25 in corner radii, its flanges bonded to
      the skin by interply bonds with the same G_Ic and G_IIc. Struck on the crown (the stringer
      side) at the panel centre by the 2.0 in, 91 g projectile.
-     The stringer is smeared into 8 sublaminates as in the paper (0/45/-45/90 shares kept
-     exactly: A of the 12 plies; layers of 0.0072 and 0.0144 in). The rate term is an exact
-     split step, so the thin layers' step is the elastic one (4.53e-8 s with the contact
-     penalty; with the old explicit rate term it was 4.2e-9 s, which had forced 4 sublaminates).
+     Skin and stringer are each smeared into 8 homogeneous sublaminates as in the paper ("8
+     equivalent plies": each holds its layup's mix of angles, the stringer's 0.0108 in = 1.5
+     plies each). The rate term is an exact split step, so the step is the elastic one
+     (7.24e-8 s with the contact penalty; with the old explicit rate term and 8 sublaminates by
+     angle it was 4.2e-9 s, which had forced 4 sublaminates).
      130,592 nodes (the skin's 89,888 and 8 x 48 x 106 on the stringer), the paper's "about
      130,000".
      Calibration: none here. The rate term's tau is the flat panel's; the contact stiffness is
@@ -34,12 +35,14 @@
       <Parameter name="Layup" type="string" value="[45/0/-45/90]3s"/>
       <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
       <Parameter name="Sublaminates" type="int" value="8"/>
+      <Parameter name="Smearing" type="string" value="Homogeneous"/>
     </ParameterList>
     <ParameterList name="stringer">
       <Parameter name="Material" type="string" value="IM7_8552"/>
       <Parameter name="Layup" type="string" value="[45/-45/0/0/90/45/-45/90/0/0/-45/45]"/>
       <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
       <Parameter name="Sublaminates" type="int" value="8"/>
+      <Parameter name="Smearing" type="string" value="Homogeneous"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Regions">

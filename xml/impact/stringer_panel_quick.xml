@@ -1,8 +1,8 @@
 <!-- Quick skin-stringer impact deck (tests): the skin of flat_panel_quick.xml (IM7/8552
-     [45/0/-45/90]3s in 8 sublaminates, 0.141 in spacing, 30 x 30 spacings held outside a
+     [45/0/-45/90]3s in 8 homogeneous sublaminates, 0.141 in spacing, 30 x 30 spacings held outside a
      3.67 in window) with a hat stringer at half the paper's size along x through its centre
      (2.7 in wide, 0.7 in high, 0.7 in flanges, 0.6 in crown, 0.15 in corner radii; the paper's
-     33/50/17 stringer layup in 4 sublaminates, as stringer_panel_paper.xml), its flanges bonded
+     33/50/17 stringer layup in 4 homogeneous sublaminates, as stringer_panel_paper.xml), its flanges bonded
      to the skin. The 1 in, 11.4 g projectile strikes the crown. No rate term. 9,960 nodes. -->
 <ParameterList name="pdimpact">
   <Parameter name="Title" type="string" value="IM7/8552 skin-stringer panel, quick resolution"/>
@@ -21,12 +21,14 @@
       <Parameter name="Layup" type="string" value="[45/0/-45/90]3s"/>
       <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
       <Parameter name="Sublaminates" type="int" value="8"/>
+      <Parameter name="Smearing" type="string" value="Homogeneous"/>
     </ParameterList>
     <ParameterList name="stringer">
       <Parameter name="Material" type="string" value="IM7_8552"/>
       <Parameter name="Layup" type="string" value="[45/-45/0/0/90/45/-45/90/0/0/-45/45]"/>
       <Parameter name="Ply Thickness" type="string" value="0.0072 in"/>
       <Parameter name="Sublaminates" type="int" value="4"/>
+      <Parameter name="Smearing" type="string" value="Homogeneous"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Regions">

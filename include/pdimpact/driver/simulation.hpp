@@ -110,6 +110,9 @@ class Simulation {
   const ViscousStep* viscous_step() const { return viscous_ ? &*viscous_ : nullptr; }
   /// Energy the rate term has dissipated since t = 0 (0 without one) [J].
   double viscous_dissipation() const;
+  /// What the lamina's bonds held when they broke and the cohesive law dissipated, all ranks [J]
+  /// (collective; 0 without a lamina).
+  double breakage_dissipation() const;
   /// Energy of short-range overlaps (0 when the deck has no Short-Range Forces) [J].
   double short_range_energy() const;
   const PhaseTimer& timers() const { return timers_; }

@@ -62,6 +62,12 @@ struct LaminaModel {
   // The interply pairs' effective strengths (after the cohesive law's limits), for `check` [Pa].
   double normal_strength_min = 0, normal_strength_max = 0;
   double shear_strength_min = 0, shear_strength_max = 0;
+  // Per node, cumulative [J]: the strain energy its in-layer bonds held when they broke (with
+  // the change of its dilatation energy), and the cohesive law's dissipation of the interply
+  // pairs it computes (lamina_forces.hpp), so that the energy balance closes. A restart
+  // carries the earlier total in breakage_energy_before (on rank 0).
+  ScalarField breakage_energy;
+  double breakage_energy_before = 0;
   ScalarField theta;            // scratch: in-layer dilatation
   ScalarField dilatation_term;  // scratch: 2 k theta / m, the dilatation's bond force scale
   // Scratch: each node's layer frame record (solver/layer_frame.hpp) and frame stress
@@ -72,6 +78,7 @@ struct LaminaModel {
   struct LayerReport {
     std::string region;
     int layer;
+    double fiber_angle_deg;  // in the layer's plane coordinates
     lamina_model::Calibration calibration;
   };
   std::vector<LayerReport> calibrations;  // one per distinct layer geometry, for `check`
