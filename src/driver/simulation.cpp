@@ -168,6 +168,10 @@ Simulation::Simulation(const input::Deck& deck)
   y_ = VectorField("pdimpact::y", n);
   f_ = VectorField("pdimpact::f", n);
   Kokkos::deep_copy(y_, nodes_.x);
+  if (lamina_) {  // for the breakage count (compute_lamina_forces)
+    y_previous_ = VectorField("pdimpact::y_previous", n);
+    Kokkos::deep_copy(y_previous_, nodes_.x);
+  }
 
   const input::Section solver = root.sublist("Solver");
   safety_factor_ = solver.real("Safety Factor");
@@ -379,7 +383,7 @@ void Simulation::compute_forces() {
   timers_.time("bond forces", [&] {
     if (lamina_) {
       compute_lamina_forces(*lamina_, nodes_.x, y_, nodes_.volume, f_, nodes_.owned,
-                            partition_.halo);
+                            partition_.halo, y_previous_);
     } else {
       compute_bond_forces(bond_data(), f_, nodes_.owned);
     }
@@ -418,7 +422,10 @@ void Simulation::step() {
   timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
   kick_impactor(0.5 * dt_);
   apply_constraints(time_ + 0.5 * dt_);
-  timers_.time("integration", [&] { drift(u_, y_, nodes_.x, v_, dt_, n); });
+  timers_.time("integration", [&] {
+    if (lamina_) Kokkos::deep_copy(y_previous_, y_);
+    drift(u_, y_, nodes_.x, v_, dt_, n);
+  });
   if (impactor_) {
     for (int d = 0; d < 3; ++d) impactor_->position[d] += dt_ * impactor_->velocity[d];
   }

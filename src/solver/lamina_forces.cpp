@@ -20,6 +20,7 @@ struct LaminaView {
   LaminaModel m;
   VectorField x, y;
   ScalarField volume;
+  VectorField previous;  // the previous step's positions (empty: the breakage count uses y)
 
   KOKKOS_INLINE_FUNCTION bool interply(std::int64_t b) const {
     return m.family(b) == kInterplyBond;
@@ -135,6 +136,12 @@ struct LaminaView {
     const double c = m.micromodulus(b), e0 = m.softening(i);
     if (m.family(b) == kMatrixBond && eps > 0) return c * e0 * (eps - e0 * log1p_(eps / e0));
     return 0.5 * c * eps * eps;
+  }
+  /// Its derivative dw/d eps: c eps, softened to c eps / (1 + eps / eps_0).
+  KOKKOS_INLINE_FUNCTION double in_layer_stress(std::int64_t b, int i, double eps) const {
+    const double c = m.micromodulus(b), e0 = m.softening(i);
+    if (m.family(b) == kMatrixBond && eps > 0) return c * eps / (1 + eps / e0);
+    return c * eps;
   }
   KOKKOS_INLINE_FUNCTION static double log1p_(double v) {
 #if KOKKOS_VERSION >= 30700
@@ -324,13 +331,12 @@ struct LaminaView {
   }
 
   /// After pass 3 for node i: the bonds it broke this step (marked kBreaking) are marked broken
-  /// and what they held at their failure strain e_f is added to its breakage energy: each copy
-  /// half the bond's energy |xi| V_i V_j w(e_f) / 2, and the drop of the node's dilatation
-  /// energy k theta^2 V_i / 2 as theta loses their part (2 / m) |xi|^2 e_f V_j. At e_f, not at
-  /// the step's strain past it: velocity Verlet loses what the bond held at the step before
-  /// plus half its force's work over the step, |xi| V_i V_j c e_(n-1) e_n / 2, whose mean over
-  /// where e_f falls in the step is w(e_f) to O(de^2) (the step's strain increment de); at e_n
-  /// the balance would be off by about de / e_f of the energy broken.
+  /// and what velocity Verlet loses with them is added to its breakage energy: each copy half of
+  /// what the bond held at the previous step's strain e' plus half its force's work from there,
+  /// |xi| V_i V_j [w(e') + w'(e') (e - e') / 2] / 2 (the kick before the break used the force at
+  /// e', the one after uses none; at e' = e it is the energy at this step's strain, which
+  /// over-counts by about de / e_f when a step strains the bond by de), and the drop of the
+  /// node's dilatation energy k theta^2 V_i / 2 as theta loses their part (2 / m) |xi| e V_j.
   KOKKOS_INLINE_FUNCTION void account_breakage(int i) const {
     double lost = 0, dil = 0;
     bool any = false;
@@ -339,11 +345,18 @@ struct LaminaView {
       any = true;
       m.bonds.broken(b) = 1;
       const Bond s = bond(i, b);
-      const double failure =
-          s.eps > m.limit_tension(b) ? m.limit_tension(b) : m.limit_compression(b);
+      double before = s.eps;
+      if (previous.extent(0) > 0) {
+        double e[3];
+        for (int d = 0; d < 3; ++d) e[d] = previous(s.j, d) - previous(i, d);
+        before = sqrt_(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) / s.length - 1.0;
+      }
       const double vj = volume(s.j);
-      lost += 0.5 * in_layer_potential(b, i, failure) * s.length * vj;
-      dil += s.length * s.length * failure * vj;
+      lost += 0.5 *
+              (in_layer_potential(b, i, before) +
+               0.5 * in_layer_stress(b, i, before) * (s.eps - before)) *
+              s.length * vj;
+      dil += s.length * (s.r - s.length) * vj;
     }
     if (!any) return;
     const double mi = m.weighted_volume(i), theta = m.theta(i);
@@ -380,8 +393,8 @@ struct LaminaView {
 
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const ScalarField& volume, const VectorField& force, int count,
-                           const Halo& halo) {
-  const LaminaView v{model, x, y, volume};
+                           const Halo& halo, const VectorField& previous) {
+  const LaminaView v{model, x, y, volume, previous};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
@@ -408,7 +421,7 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
                             int count) {
   // The kinematics on the reference configuration give the reference layer frames.
-  const LaminaView v{model, x, x, volume};
+  const LaminaView v{model, x, x, volume, VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
@@ -432,7 +445,7 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
                                    const VectorField& y, const ScalarField& volume,
                                    const ScalarField& energy, int count, const Halo& halo) {
-  const LaminaView v{model, x, y, volume};
+  const LaminaView v{model, x, y, volume, VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });

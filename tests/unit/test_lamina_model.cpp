@@ -17,9 +17,9 @@
 //    velocity field (6000/s along x, -2000/s along y) breaks fibre and matrix bonds; kinetic +
 //    strain + breakage dissipation (+ viscous, with the rate term) stays the initial kinetic
 //    energy within 2e-3 (velocity Verlet's own error at these rates is ~5e-4 without breakage;
-//    a bond broken past its limit adds O((de/e_f)^2), see account_breakage; measured 4e-5 and
-//    7e-4), while the breakage part is over 30 % of it, so that leaving it out fails. (The cohesive
-//    law's count is checked against the supports' work in cli_delamination_mode_I/II.)
+//    breakage is counted as velocity Verlet loses it, see account_breakage; measured 1.7e-4 and
+//    -9e-5), while the breakage part is over 30 % of it, so that leaving it out fails. (The
+//    cohesive law's count is checked against the supports' work in cli_delamination_mode_I/II.)
 #include <gtest/gtest.h>
 
 #include <cmath>

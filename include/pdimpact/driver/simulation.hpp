@@ -178,6 +178,7 @@ class Simulation {
   std::optional<ViscousStep> viscous_;  // its rate term, where a lamina has Rate Time > 0
 
   VectorField u_, v_, y_, f_;
+  VectorField y_previous_;  // with a lamina: the positions before this step's drift
   double stable_dt_ = 0;
   double bond_stable_dt_ = 0;  // without the contact spring
   double safety_factor_ = 0.8;

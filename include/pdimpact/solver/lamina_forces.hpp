@@ -26,10 +26,12 @@ namespace pdimpact {
 
 /// Overwrites `force` with the elastic bond force densities (the rate term is a step of its
 /// own: solver/viscous_step.hpp). `count` owned nodes; under MPI y must be current on the
-/// ghosts, and `halo` carries the passes' results to them.
+/// ghosts, and `halo` carries the passes' results to them. `previous`, the previous step's
+/// positions (ghosts included), makes the count of what broken bonds dissipated the one velocity
+/// Verlet's balance needs (model.breakage_energy); without it they count at this step's strain.
 void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const VectorField& y,
                            const ScalarField& volume, const VectorField& force, int count,
-                           const Halo& halo = Halo());
+                           const Halo& halo = Halo(), const VectorField& previous = VectorField());
 /// Fills model.interply_reference: each interply bond's reference vector in its reference pair
 /// frame, u and w components (called once by build_lamina_model).
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
