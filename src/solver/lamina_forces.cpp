@@ -189,16 +189,15 @@ struct LaminaView {
   /// V_lo V_hi, g (force density on lo: g V_hi; on hi: -g V_lo), dE/d(t_lo + t_hi),
   /// dE/d(n_lo + n_hi) (at fixed d the shear energy E_p = (1 - d) gamma . S gamma |xi| V_lo V_hi
   /// / 2 has dE/dR = V_lo V_hi Y (x) tau, tau softened, the same from both ends) and d.
-  /// Returns the energy the damage's growth released at these positions [J] (all the pair
-  /// held, compression included, where it breaks).
+  /// Returns what the damage's growth released over the step [J] (dissipation()).
   KOKKOS_INLINE_FUNCTION double pair(int lo, int hi, std::int64_t b, int pair) const {
     double yy[3];
     for (int d = 0; d < 3; ++d) yy[d] = y(hi, d) - y(lo, d);
     const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
     double* out = &m.pair_result(pair, 0);
     for (int k = 0; k < 9; ++k) out[k] = 0;
-    const double previous = m.interply_damage(b);  // the same at both copies
-    out[kPairDamage] = previous;
+    const double before = m.interply_damage(b);  // the same at both copies
+    out[kPairDamage] = before;
     if (!(r > 0)) return 0;
     const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
     const layer_frame::PairFrame p = pair_frame(lo, hi);
@@ -210,24 +209,22 @@ struct LaminaView {
     const double opening = eps > 0 ? eps : 0.0, shear = sqrt_(tau[0] * tau[0] + tau[1] * tau[1]);
     const double bond_volumes = 0.5 * vi * vj / il;  // |xi| V_lo V_hi / 2
     const double d = interply_cohesive::damage(
-        previous, opening / m.limit_tension(b), shear / m.limit_compression(b),
+        before, opening / m.limit_tension(b), shear / m.limit_compression(b),
         c * opening * opening * bond_volumes,
         (gamma[0] * tau[0] + gamma[1] * tau[1]) * bond_volumes, m.interply_toughness(pair, 0),
         m.interply_toughness(pair, 1),
         0.5 * (m.mixed_mode_exponent(lo) + m.mixed_mode_exponent(hi)));
-    // The pair's energy: (c eps^2 (1 - d on opening) + (1 - d) gamma . tau) |xi| V_lo V_hi / 2.
-    const double opening_and_shear =
-        (c * opening * opening + gamma[0] * tau[0] + gamma[1] * tau[1]) * bond_volumes;
+    const double keep = d >= 1 ? 0.0 : 1 - d;
+    const double released = dissipation(lo, hi, pair, p, il, c * bond_volumes, bond_volumes, eps,
+                                        gamma, tau, 1 - before, keep);
     if (d >= 1) {
       m.bonds.broken(b) = 1;
       m.pair_broken(pair) = 1;
       out[kPairDamage] = 1;
-      const double closing = eps < 0 ? c * eps * eps * bond_volumes : 0.0;
-      return (1 - previous) * opening_and_shear + closing;
+      return released;
     }
     out[kPairDamage] = d;
     // Opening and shear soften; compression does not.
-    const double keep = 1 - d;
     const double axial = c * eps * (eps > 0 ? keep : 1.0), scale = axial * inv_r;
     tau[0] *= keep;
     tau[1] *= keep;
@@ -238,7 +235,38 @@ struct LaminaView {
       gw[d] = vi * vj * tau[1] * yy[d];
     }
     layer_frame::pair_frame_adjoint(p, gu, gw, out + 3, out + 6);
-    return (d - previous) * opening_and_shear;
+    return released;
+  }
+
+  /// What a pair's damage growth released over this step as velocity Verlet counts it: the work
+  /// of its force (trapezoidal, from the previous step's positions with the damage then, keep0
+  /// = 1 - d_before, to this step's with keep; keep = 0 where it breaks, compression included)
+  /// less the change of its energy E = (c eps^2 (keep on opening) + keep gamma . tau) |xi| V V / 2.
+  /// At a fixed damage it is 0 to round-off for a linear pair; without the previous positions
+  /// (or at the first step) it is (d - d_before) times the undamaged energy. The previous shear
+  /// is measured in this step's pair frame. cv = c |xi| V V / 2, bv = |xi| V V / 2.
+  KOKKOS_INLINE_FUNCTION double dissipation(int lo, int hi, int pair,
+                                            const layer_frame::PairFrame& p, double il, double cv,
+                                            double bv, double eps, const double gamma[3],
+                                            const double tau[3], double keep0, double keep) const {
+    double eps0 = eps, gamma0[3] = {gamma[0], gamma[1], 0}, tau0[3] = {tau[0], tau[1], 0};
+    if (previous.extent(0) > 0) {
+      double yp[3];
+      for (int d = 0; d < 3; ++d) yp[d] = previous(hi, d) - previous(lo, d);
+      eps0 = sqrt_(yp[0] * yp[0] + yp[1] * yp[1] + yp[2] * yp[2]) * il - 1.0;
+      interply_shear(lo, hi, pair, p, yp, il, gamma0, tau0);
+    }
+    const double closed = keep > 0 ? 1.0 : 0.0;  // a broken pair holds no compression either
+    const double k_n0 = eps0 > 0 ? keep0 : 1.0, k_n = eps > 0 ? keep : closed;
+    const double energy0 =
+        cv * eps0 * eps0 * k_n0 + keep0 * (gamma0[0] * tau0[0] + gamma0[1] * tau0[1]) * bv;
+    const double energy =
+        cv * eps * eps * k_n + keep * (gamma[0] * tau[0] + gamma[1] * tau[1]) * bv;
+    // Generalised forces dE/d eps = 2 cv k eps and dE/d gamma = 2 bv k tau, averaged.
+    const double work = cv * (k_n0 * eps0 + k_n * eps) * (eps - eps0) +
+                        bv * ((keep0 * tau0[0] + keep * tau[0]) * (gamma[0] - gamma0[0]) +
+                              (keep0 * tau0[1] + keep * tau[1]) * (gamma[1] - gamma0[1]));
+    return work - (energy - energy0);
   }
 
   /// Pass 2b for node i: sums its pairs' forces into `force` and their frame derivatives into

@@ -18,8 +18,11 @@
 //    strain + breakage dissipation (+ viscous, with the rate term) stays the initial kinetic
 //    energy within 2e-3 (velocity Verlet's own error at these rates is ~5e-4 without breakage;
 //    breakage is counted as velocity Verlet loses it, see account_breakage; measured 1.7e-4 and
-//    -9e-5), while the breakage part is over 30 % of it, so that leaving it out fails. (The
-//    cohesive law's count is checked against the supports' work in cli_delamination_mode_I/II.)
+//    -9e-5), while the breakage part is over 20 % of it, so that leaving it out fails. Its
+//    layers thrown apart (30,000/s through the thickness) break every interply pair within 3 or
+//    4 steps, where velocity Verlet's own energy identity is off by O(dt^2 dF^2 / m): within
+//    2e-2 (measured 9e-3; counting the cohesive law's damage at the step's separation gave
+//    +16 %). (Slow opening and sliding, against the supports' work: cli_delamination_mode_I/II.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,9 +211,17 @@ TEST(LaminaModel, HomogeneousSublaminatesAreObjectiveWithExactForces) {
 }
 
 TEST(LaminaModel, EnergyBalanceClosesWithBreakage) {
-  const std::string burst = initial_velocity("0 0 0 m/s", "6000 0 0  0 -2000 0  0 0 0 1/s");
-  for (const char* rate : {"0 s", "0.05 us"}) {
-    const std::string deck = laminate_deck("[0/0/45/90]s", burst, "0", "Homogeneous");
+  struct Case {
+    const char* gradient;
+    const char* rate;
+    double tolerance;
+  };
+  const Case cases[] = {{"6000 0 0  0 -2000 0  0 0 0 1/s", "0 s", 2e-3},  // torn in its plane
+                        {"6000 0 0  0 -2000 0  0 0 0 1/s", "0.05 us", 2e-3},
+                        {"0 0 0  0 0 0  0 0 30000 1/s", "0 s", 2e-2}};  // layers thrown apart
+  for (const auto& [gradient, rate, tolerance] : cases) {
+    const std::string deck =
+        laminate_deck("[0/0/45/90]s", initial_velocity("0 0 0 m/s", gradient), "0", "Homogeneous");
     Simulation sim(input::Deck::parse(deck, "laminate.xml", *deck_schema())
                        .with_value("Materials/IM7/Rate Time", rate, *deck_schema()));
     const double initial = sim.kinetic_energy() + sim.strain_energy();
@@ -219,12 +230,12 @@ TEST(LaminaModel, EnergyBalanceClosesWithBreakage) {
     const double total =
         sim.kinetic_energy() + sim.strain_energy() + breakage + sim.viscous_dissipation();
     std::printf(
-        "rate time %s: initial %.6g J, broken bonds %lld, breakage %.4g J (%.1f %%), "
-        "viscous %.4g J, balance error %.2e\n",
-        rate, initial, static_cast<long long>(sim.broken_bonds()), breakage,
+        "velocity gradient %s, rate time %s: initial %.6g J, broken bonds %lld, breakage %.4g J "
+        "(%.1f %%), viscous %.4g J, balance error %.2e\n",
+        gradient, rate, initial, static_cast<long long>(sim.broken_bonds()), breakage,
         100 * breakage / initial, sim.viscous_dissipation(), total / initial - 1);
-    EXPECT_GT(breakage, 0.3 * initial) << rate;
-    EXPECT_NEAR(total / initial, 1.0, 2e-3) << rate;
+    EXPECT_GT(breakage, 0.2 * initial) << gradient << " " << rate;
+    EXPECT_NEAR(total / initial, 1.0, tolerance) << gradient << " " << rate;
   }
 }
 

@@ -74,7 +74,7 @@
     <Parameter name="Skin Factor" type="double" value="2"/>
   </ParameterList>
   <ParameterList name="Ballistic Limit">
-    <Parameter name="Velocities" type="string" value="330 350 370 390 ft/s"/>
+    <Parameter name="Velocities" type="string" value="250 280 300 350 ft/s"/>
   </ParameterList>
   <ParameterList name="Solver">
     <Parameter name="End Time" type="string" value="3 ms"/>
