@@ -215,8 +215,11 @@ struct LaminaView {
         m.interply_toughness(pair, 1),
         0.5 * (m.mixed_mode_exponent(lo) + m.mixed_mode_exponent(hi)));
     const double keep = d >= 1 ? 0.0 : 1 - d;
-    const double released = dissipation(lo, hi, pair, p, il, c * bond_volumes, bond_volumes, eps,
-                                        gamma, tau, 1 - before, keep);
+    // Only damage growth releases energy; the others skip the previous step's kinematics.
+    const double released = d != before
+                                ? dissipation(lo, hi, pair, p, il, c * bond_volumes, bond_volumes,
+                                              eps, gamma, tau, 1 - before, keep)
+                                : 0.0;
     if (d >= 1) {
       m.bonds.broken(b) = 1;
       m.pair_broken(pair) = 1;
@@ -242,8 +245,9 @@ struct LaminaView {
   /// of its force (trapezoidal, from the previous step's positions with the damage then, keep0
   /// = 1 - d_before, to this step's with keep; keep = 0 where it breaks, compression included)
   /// less the change of its energy E = (c eps^2 (keep on opening) + keep gamma . tau) |xi| V V / 2.
-  /// At a fixed damage it is 0 to round-off for a linear pair; without the previous positions
-  /// (or at the first step) it is (d - d_before) times the undamaged energy. The previous shear
+  /// (At a fixed damage it would be 0 for a linear pair: pair() calls it only where d grew.)
+  /// Without the previous positions (or at the first step) it is (d - d_before) times the
+  /// undamaged energy. The previous shear
   /// is measured in this step's pair frame. cv = c |xi| V V / 2, bv = |xi| V V / 2.
   KOKKOS_INLINE_FUNCTION double dissipation(int lo, int hi, int pair,
                                             const layer_frame::PairFrame& p, double il, double cv,
