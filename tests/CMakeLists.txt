@@ -19,6 +19,7 @@ add_executable(pdimpact_unit_tests
   unit/test_hat_stringer.cpp
   unit/test_partition.cpp
   unit/test_damaged_frames.cpp
+  unit/test_transverse_modes.cpp
   unit/test_rate_term.cpp
   unit/test_probit_fit.cpp
   unit/test_interply_cohesive.cpp
@@ -102,6 +103,9 @@ add_test(NAME cli_delamination_mode_I
 add_test(NAME cli_delamination_mode_II
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_delamination.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/delamination/mode_II.xml ${CMAKE_CURRENT_BINARY_DIR}/mode_II 3.52)
+add_test(NAME cli_delamination_dcb_growth
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_beam_delamination.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/delamination/dcb.xml ${CMAKE_CURRENT_BINARY_DIR}/dcb dcb 1.14)
 add_test(NAME cli_coupon_off_axis_30
   COMMAND ${PDIMPACT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/laminate_curves.py
           $<TARGET_FILE:pdimpact> off-axis ${CMAKE_CURRENT_BINARY_DIR}/fig5 --check)

@@ -27,7 +27,8 @@ void print_lamina(std::ostream& os, const LaminaMaterial& m) {
      << format(m.interlaminar_shear_strength, kPressure) << ", mixed-mode exponent "
      << m.mixed_mode_exponent << ", cohesive zone over " << m.cohesive_zone_pairs
      << " pairs\n    softening strain eps_0 " << m.softening_strain << ", rate time tau "
-     << format(m.rate_time, units::kTime) << "\n";
+     << format(m.rate_time, units::kTime) << ", hourglass stiffness beta " << m.hourglass_stiffness
+     << "\n";
 }
 
 void print_lamina_calibration(std::ostream& os, const LaminaModel& model) {

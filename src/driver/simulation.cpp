@@ -526,11 +526,13 @@ std::size_t Simulation::node_bytes() const {
     const LaminaModel& m = *lamina_;
     for (const auto& v : {m.dilatation, m.weighted_volume, m.shear13, m.shear23, m.fiber_cos,
                           m.fiber_sin, m.softening, m.rate_time, m.mixed_mode_exponent, m.theta,
-                          m.dilatation_term, m.breakage_energy}) {
+                          m.dilatation_term, m.breakage_energy, m.hourglass}) {
       bytes += v.span() * sizeof(double);
     }
-    bytes += (m.layer.span() + m.frame_stress.span()) * sizeof(double) +
-             (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
+    bytes +=
+        (m.layer.span() + m.frame_stress.span() + m.fit.span() + m.fit_normal_gradient.span()) *
+            sizeof(double) +
+        (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
   }
   return bytes;
 }

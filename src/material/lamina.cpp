@@ -72,7 +72,20 @@ input::SchemaPtr lamina_schema() {
                 "the count: 10 a step on the paper's flat panel). 1 us adds 1e-3 of the modulus to "
                 "the stress per "
                 "1000/s",
-                "0 s", non_negative());
+                "0 s", non_negative())
+      .real("Hourglass Stiffness",
+            "beta of the control of the layers' zero-energy modes (solver/layer_fit.hpp): a "
+            "penalty, with modulus beta (G13 + G23) / 2, on the part of the transverse "
+            "displacements of each node's in-layer bonds that a quadratic fit cannot follow. "
+            "It leaves every locally quadratic deformation (homogeneous strain, bending) and all "
+            "in-plane fields untouched, so no elastic constant changes. Without it (0) a "
+            "transverse displacement alternating from one node column to the next stores no "
+            "energy, and a crack tip or a contact zone kinks between two columns. The default "
+            "4 gives a wave 2 spacings long the continuum's transverse shear energy (0.96 of "
+            "it) and waves of 3 to 16 spacings 0.50 to 0.81 of it (0.02 to 0.80 without: "
+            "tests/unit/test_transverse_modes.cpp). Acts on nodes with interply bonds (a lone "
+            "layer has no frame)",
+            "4", between(0.0, 10.0));
   return s;
 }
 
@@ -103,6 +116,7 @@ LaminaMaterial read_lamina(const input::Section& s) {
   m.cohesive_zone_pairs = s.real("Cohesive Zone Pairs");
   m.softening_strain = s.real("Softening Strain");
   m.rate_time = s.quantity("Rate Time", units::kTime);
+  m.hourglass_stiffness = s.real("Hourglass Stiffness");
   // Positive definiteness of the orthotropic compliance (nu_ij^2 < E_i / E_j and det > 0).
   const double nu21 = m.nu12 * m.E22 / m.E11, nu31 = m.nu13 * m.E33 / m.E11,
                nu32 = m.nu23 * m.E33 / m.E22;

@@ -389,6 +389,40 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     }
   }
   model.micromodulus = to_device(micro, "pdimpact::lamina_micromodulus");
+  // The zero-energy-mode control's modulus (solver/layer_fit.hpp): c_i = beta G_t / S with
+  // G_t = (G13 + G23) / 2 and S = sum V_j (|p|^2 / 2) / |xi| over an interior in-layer family
+  // (the largest in the node's layer): beta times the transverse shear modulus, for the modes
+  // a quadratic misses.
+  {
+    std::vector<double> moment(n, 0), c(n, 0);
+    std::map<std::pair<int, int>, double> interior;  // (region, layer) -> max
+    for (int i = 0; i < n; ++i) {
+      if (layer(i) < 0) continue;
+      for (auto b = new_offsets[i]; b < interply_begin[i]; ++b) {
+        const int j = new_neighbors[b];
+        const double d0 = ply(j, 0) - ply(i, 0), d1 = ply(j, 1) - ply(i, 1);
+        moment[i] += volume(j) * 0.5 * (d0 * d0 + d1 * d1) * new_inv_length[b];
+      }
+      double& best = interior[{region(i), layer(i)}];
+      best = std::max(best, moment[i]);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (layer(i) < 0) continue;
+      const LaminaMaterial& mat = laminae[regions[region(i)].material];
+      const double s = interior[{region(i), layer(i)}];
+      const bool stacked = interply_begin[i] < new_offsets[i + 1];  // has a frame
+      if (s > 0 && stacked) c[i] = mat.hourglass_stiffness * 0.5 * (mat.G13 + mat.G23) / s;
+    }
+    model.hourglass = to_device(c, "pdimpact::lamina_hourglass");
+    model.has_hourglass = std::any_of(c.begin(), c.end(), [](double v) { return v > 0; });
+    model.fit_length = horizon;
+    model.fit = Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace>("pdimpact::lamina_fit", n);
+    model.fit_normal_gradient = Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace>(
+        "pdimpact::lamina_fit_normal_gradient", n);
+    model.reference_fit = Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace>(
+        "pdimpact::lamina_reference_fit", n);
+    model.fit_reference = PlaneField("pdimpact::lamina_fit_reference", new_neighbors.size());
+  }
   model.limit_tension = to_device(limit_t, "pdimpact::lamina_limit_tension");
   model.limit_compression = to_device(limit_c, "pdimpact::lamina_limit_compression");
   model.dilatation = to_device(k_node, "pdimpact::lamina_dilatation");

@@ -93,12 +93,16 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   m.limit_tension = take_rows(model.limit_tension, bond_of);
   m.limit_compression = take_rows(model.limit_compression, bond_of);
   m.interply_damage = take_rows(model.interply_damage, bond_of);
+  m.fit_reference = take_rows(model.fit_reference, bond_of);
   for (ScalarField* f : {&m.dilatation, &m.weighted_volume, &m.shear13, &m.shear23, &m.fiber_cos,
                          &m.fiber_sin, &m.softening, &m.rate_time, &m.mixed_mode_exponent, &m.theta,
-                         &m.dilatation_term, &m.breakage_energy}) {
+                         &m.dilatation_term, &m.breakage_energy, &m.hourglass}) {
     *f = take_rows(*f, rows);
   }
   m.ply = take_rows(model.ply, rows);
+  m.fit = take_rows(model.fit, rows);
+  m.reference_fit = take_rows(model.reference_fit, rows);
+  m.fit_normal_gradient = take_rows(model.fit_normal_gradient, rows);
   m.layer = take_rows(model.layer, rows);
   m.frame_stress = take_rows(model.frame_stress, rows);
 

@@ -4,6 +4,7 @@
 
 #include "pdimpact/core/math.hpp"
 #include "pdimpact/material/interply_cohesive.hpp"
+#include "pdimpact/solver/layer_fit.hpp"
 #include "pdimpact/solver/layer_frame.hpp"
 
 namespace pdimpact {
@@ -86,6 +87,101 @@ struct LaminaView {
     double rec[layer_frame::kSlots];
     layer_frame::node_frame(kxx, kxy, kyy, nx, ny, rec);
     for (int q = 0; q < layer_frame::kSlots; ++q) m.layer(i, q) = rec[q];
+  }
+
+  /// The basis P(p) of node i's in-layer bond to j (layer_fit.hpp), and its deformed vector Y.
+  KOKKOS_INLINE_FUNCTION void fit_terms(int i, int j, double P[layer_fit::kTerms],
+                                        double Y[3]) const {
+    layer_fit::basis(m.ply(j, 0) - m.ply(i, 0), m.ply(j, 1) - m.ply(i, 1), 1.0 / m.fit_length, P);
+    for (int d = 0; d < 3; ++d) Y[d] = y(j, d) - y(i, d);
+  }
+  KOKKOS_INLINE_FUNCTION void layer_normal(int i, double n[3]) const {
+    for (int d = 0; d < 3; ++d) n[d] = m.layer(i, layer_frame::kN + d);
+  }
+  /// The fitted datum of bond b: its transverse component n . Y less the reference state's
+  /// residual (zero on flat layers), so that a curved reference layer fits exactly.
+  KOKKOS_INLINE_FUNCTION double transverse(std::int64_t b, const double n[3],
+                                           const double Y[3]) const {
+    return layer_frame::dot3(n, Y) - m.fit_reference(b, 0);
+  }
+
+  /// Pass 1b for node i (zero-energy-mode control, after its frame): the quadratic fit a of
+  /// the transverse components n_i . Y of its intact in-layer bonds, weights V_j / |xi|
+  /// (layer_fit.hpp), into m.fit, and its energy's dE/dn_i = V_i c_i sum w r Y into
+  /// m.fit_normal_gradient. Broken means broken before this step, as for the frames: pass 3
+  /// breaks bonds after the fit.
+  KOKKOS_INLINE_FUNCTION void quadratic_fit(int i) const {
+    if (!(m.hourglass(i) > 0)) return;
+    double n[3], M[layer_fit::kMoments] = {}, q[layer_fit::kTerms] = {}, a[layer_fit::kTerms];
+    layer_normal(i, n);
+    const auto begin = m.bonds.offsets(i), end = m.interply_begin(i);
+    for (auto b = begin; b < end; ++b) {
+      if (m.bonds.broken(b)) continue;
+      const int j = m.bonds.neighbors(b);
+      double P[layer_fit::kTerms], Y[3];
+      fit_terms(i, j, P, Y);
+      layer_fit::accumulate(volume(j) * m.bonds.inv_length(b), P, transverse(b, n, Y), M, q);
+    }
+    layer_fit::solve(M, q, &m.reference_fit(i, 0), a);
+    double g[3] = {0, 0, 0};
+    for (auto b = begin; b < end; ++b) {
+      if (m.bonds.broken(b)) continue;
+      const int j = m.bonds.neighbors(b);
+      double P[layer_fit::kTerms], Y[3];
+      fit_terms(i, j, P, Y);
+      const double wr =
+          volume(j) * m.bonds.inv_length(b) * layer_fit::residual(a, P, transverse(b, n, Y));
+      for (int d = 0; d < 3; ++d) g[d] += wr * Y[d];
+    }
+    for (int k = 0; k < layer_fit::kTerms; ++k) m.fit(i, k) = a[k];
+    const double scale = volume(i) * m.hourglass(i);
+    for (int d = 0; d < 3; ++d) m.fit_normal_gradient(i, d) = scale * g[d];
+  }
+
+  /// Pass 3b for node i (zero-energy-mode control), added to `force`: sum over its intact
+  /// in-layer bonds of (V_j / |xi|) (c_i r_ij n_i - c_j r_ji n_j), r_ij = n_i . Y - a_i . P(p)
+  /// from its fit and r_ji = -n_j . Y - a_j . P(-p) from j's (layer_fit.hpp; the frame forces
+  /// of dE/dn come with the interply shear's). Bonds pass 3 has just marked kBreaking were in
+  /// this step's fits and still count.
+  KOKKOS_INLINE_FUNCTION void hourglass_forces(int i, const VectorField& force) const {
+    const double ci = m.hourglass(i);
+    double ni[3], f[3] = {0, 0, 0};
+    layer_normal(i, ni);
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+      if (m.bonds.broken(b) == 1) continue;
+      const int j = m.bonds.neighbors(b);
+      double P[layer_fit::kTerms], Y[3], nj[3];
+      fit_terms(i, j, P, Y);
+      layer_normal(j, nj);
+      const double r_ij = layer_fit::residual(&m.fit(i, 0), P, transverse(b, ni, Y));
+      P[0] = -P[0];  // P(-p): the linear terms change sign
+      P[1] = -P[1];
+      const double r_ji =
+          layer_fit::residual(&m.fit(j, 0), P, -layer_frame::dot3(nj, Y) - m.fit_reference(b, 1));
+      const double w = volume(j) * m.bonds.inv_length(b), a = w * ci * r_ij,
+                   c = w * m.hourglass(j) * r_ji;
+      for (int d = 0; d < 3; ++d) f[d] += a * ni[d] - c * nj[d];
+    }
+    for (int d = 0; d < 3; ++d) force(i, d) += f[d];
+  }
+
+  /// The control's energy density of node i [J/m^3]: c_i / 2 (sum w r^2 + lambda |a|^2).
+  KOKKOS_INLINE_FUNCTION double hourglass_energy(int i) const {
+    if (!(m.hourglass(i) > 0)) return 0;
+    const double* a = &m.fit(i, 0);
+    double n[3], sum = 0, trace = 0;
+    layer_normal(i, n);
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+      if (m.bonds.broken(b)) continue;
+      double P[layer_fit::kTerms], Y[3];
+      fit_terms(i, m.bonds.neighbors(b), P, Y);
+      const double r = layer_fit::residual(a, P, transverse(b, n, Y));
+      const double w = volume(m.bonds.neighbors(b)) * m.bonds.inv_length(b);
+      sum += w * r * r;
+      for (int k = 0; k < layer_fit::kTerms; ++k) trace += w * P[k] * P[k];
+    }
+    return 0.5 * m.hourglass(i) *
+           (sum + layer_fit::regularisation_energy(a, &m.reference_fit(i, 0), trace));
   }
 
   /// Shear micromodulus tensor (x-y block) of node i: c13 a a^T + c23 b b^T.
@@ -297,6 +393,9 @@ struct LaminaView {
       }
     }
     for (int d = 0; d < 3; ++d) force(i, d) = f[d];
+    if (m.has_hourglass) {
+      for (int d = 0; d < 3; ++d) gn[d] += m.fit_normal_gradient(i, d);
+    }
     double rec[layer_frame::kSlots], q[6];
     for (int k = 0; k < layer_frame::kSlots; ++k) rec[k] = m.layer(i, k);
     layer_frame::node_frame_adjoint(rec, gt, gn, q);
@@ -359,6 +458,7 @@ struct LaminaView {
     force(i, 0) += f0;
     force(i, 1) += f1;
     force(i, 2) += f2;
+    if (m.has_hourglass) hourglass_forces(i, force);
     account_breakage(i);
   }
 
@@ -417,9 +517,59 @@ struct LaminaView {
       }
       w += 0.5 * wb * length * volume(j);
     }
-    return w + 0.5 * m.dilatation(i) * m.theta(i) * m.theta(i);
+    return w + 0.5 * m.dilatation(i) * m.theta(i) * m.theta(i) + hourglass_energy(i);
   }
 };
+
+/// Pass 1 (and 1b where the zero-energy-mode control is on) for the first `count` nodes.
+void kinematics(const LaminaView& v, int count) {
+  Kokkos::parallel_for(
+      "pdimpact::lamina_kinematics", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+  if (v.m.has_hourglass) {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_quadratic_fit", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.quadratic_fit(i); });
+  }
+}
+
+/// The zero-energy-mode control's reference state (layer_fit.hpp): the fit of each node's
+/// reference bonds (fit_reference and reference_fit still zero) becomes its reference_fit,
+/// then each bond's residual and its partner copy's. Set-up only, on the whole model (before
+/// any partition), with pass 1 current.
+void set_fit_reference(const LaminaView& v, int count) {
+  Kokkos::parallel_for(
+      "pdimpact::lamina_quadratic_fit", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { v.quadratic_fit(i); });
+  const LaminaModel& m = v.m;
+  Kokkos::parallel_for(
+      "pdimpact::lamina_fit_reference", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        if (!(m.hourglass(i) > 0)) return;
+        double n[3];
+        v.layer_normal(i, n);
+        for (int k = 0; k < layer_fit::kTerms; ++k) m.reference_fit(i, k) = m.fit(i, k);
+        for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+          double P[layer_fit::kTerms], Y[3];
+          v.fit_terms(i, m.bonds.neighbors(b), P, Y);
+          m.fit_reference(b, 0) = layer_fit::residual(&m.fit(i, 0), P, layer_frame::dot3(n, Y));
+        }
+      });
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.offsets);
+  auto begin = Kokkos::create_mirror_view_and_copy(HostSpace(), m.interply_begin);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.neighbors);
+  auto reference = Kokkos::create_mirror_view_and_copy(HostSpace(), m.fit_reference);
+  for (int i = 0; i < count; ++i) {
+    for (auto b = offsets(i); b < begin(i); ++b) {
+      const int j = neighbors(b);
+      for (auto c = offsets(j); c < begin(j); ++c) {
+        if (neighbors(c) != i) continue;  // copies of one neighbour share its geometry
+        reference(b, 1) = reference(c, 0);
+        break;
+      }
+    }
+  }
+  Kokkos::deep_copy(m.fit_reference, reference);
+}
 
 }  // namespace
 
@@ -427,11 +577,10 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
                            const ScalarField& volume, const VectorField& force, int count,
                            const Halo& halo, const VectorField& previous) {
   const LaminaView v{model, x, y, volume, previous};
-  Kokkos::parallel_for(
-      "pdimpact::lamina_kinematics", NodeRange(0, count),
-      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+  kinematics(v, count);
   halo.exchange(model.dilatation_term);
   if (model.has_interply) halo.exchange(model.layer);
+  if (model.has_hourglass) halo.exchange(model.fit);
   Kokkos::parallel_for(
       "pdimpact::lamina_interply_pairs", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.interply_pairs(i); });
@@ -457,6 +606,7 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+  if (model.has_hourglass) set_fit_reference(v, count);
   const auto reference = model.interply_reference;
   Kokkos::parallel_for(
       "pdimpact::lamina_interply_reference", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
@@ -478,9 +628,7 @@ void compute_lamina_energy_density(const LaminaModel& model, const VectorField& 
                                    const VectorField& y, const ScalarField& volume,
                                    const ScalarField& energy, int count, const Halo& halo) {
   const LaminaView v{model, x, y, volume, VectorField()};
-  Kokkos::parallel_for(
-      "pdimpact::lamina_kinematics", NodeRange(0, count),
-      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+  kinematics(v, count);
   if (model.has_interply) halo.exchange(model.layer);
   Kokkos::parallel_for(
       "pdimpact::lamina_energy", NodeRange(0, count),
@@ -515,6 +663,7 @@ double lamina_stable_time_step(const LaminaModel& model, const ScalarField& dens
             c = c > s ? c : s;
           } else {
             moment += volume(j) / m.bonds.inv_length(b);
+            c += m.hourglass(i) + m.hourglass(j);  // the control's bound (layer_fit.hpp)
           }
           sum += volume(j) * c * m.bonds.inv_length(b);
         }

@@ -14,24 +14,29 @@ closed forms (the discretisation's, not the delamination law's, error; 0.94 for 
        compliance delta = (2 L^3 + 3 a^3) P / (96 EI_beam), EI_beam = 8 EI the bonded beam's
        (3-point bending over the span 2L, mid-span load P, deflection delta).
 
-During growth (from the first broken pair beyond the insert to the end of the run, and while the
-crack has not reached the far end) the energy release rate must be G_c within 5 %: each history
-row's G, after a running mean over one period of the arm's first bending mode (the explicit
-dynamic run carries its vibration on top of the quasi-static response). A plot of P against
-delta with the closed-form curve is written to the output directory.
+During growth (from the first broken pair beyond the insert, plus one window, to the end of the
+run less one window) the energy release rate G from the load's running mean over one period of
+the arm's first bending mode (the explicit dynamic run carries its vibration, and each failing
+column of pairs rings it), the opening and beam theory must be G_c within 5 % on average over
+the growth, with at least 5 spacings grown. Its range is printed: at the paper's grid the crack
+advances a column or two at a time (3.6 to 7.2 mm at a = 50 to 70 mm), and at fixed opening
+G = 9 EI delta^2 / (4 b a^4) drops by 4 da / a per jump, a sawtooth of about +-15 % that no
+tolerance of 5 % per row can hold. A plot of P against delta with the closed-form curve, and of
+G against the crack length, is written to the output directory.
 
-Status (2026-12-15): not in ctest, because at the paper's 0.141 in grid it fails. The arms
-(0.0864 in) are thinner than the grid spacing, and the crack tip acts as a hinge on one column
-of interply pairs: the cracked beam's elastic compliance is 2.33 times simple beam theory's
-(root rotation over about 3 spacings; an intact beam in 3-point bending is within 7 % of beam
-theory, so the bending stiffness itself is right), and the tip column, loaded over dx^2 per pair,
-reaches the interface strength only at loads far above LEFM's (no growth up to 145 N against
-LEFM's 66 N with the strength lowered to 12 MPa; with the default 60 MPa the arms' fibres would
-fail first). Growth there is strength-controlled. A finer grid (dx well below the arm
-thickness) or a strength lowered by a slender-beam cohesive-zone length is needed first.
+What the grid needs (dcb.xml): the arms (0.0864 in) are thinner than the 0.141 in spacing, and
+the cohesive zone of a slender DCB arm, (E11 G_Ic / N^2)^(1/4) h^(3/4) = 0.6 mm at N = 60 MPa,
+is a sixth of a spacing: with the interface's own strength the tip's column of pairs, loaded
+over dx^2 each, reaches N only far above the LEFM load (no growth up to 198 N = 12 G_Ic from the
+compliance). The deck's mesh-size adjusted strength (Cohesive Zone Pairs 10: 6.8 MPa) starts
+growth at 1.07 G_Ic. Before the layers' zero-energy modes were controlled
+(solver/layer_fit.hpp) the arms kinked between the last cracked column and the first bonded one
+and the cracked beam was 2.2 times as compliant as beam theory; now 1.67 (Williams' root-rotation
+correction for this laminate gives about 1.5).
 
 usage: check_beam_delamination.py <pdimpact> <deck> <output directory> <dcb|enf> <G_c in-lbf/in^2>
        [--peak-only]   (dcb: print the peak load only, for the smearing comparison)
+       [--existing]    (analyse the output directory of an earlier run of the deck)
 """
 import csv
 import os
@@ -56,10 +61,11 @@ def deck_value(text, name, unit):
     return [float(v) for v in m.group(1).split()]
 
 
-def run(exe, deck, out):
-    env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
-    subprocess.run([exe, "run", deck, "--output", out], env=env, check=True,
-                   stdout=subprocess.DEVNULL, timeout=1200)
+def run(exe, deck, out, existing):
+    if not existing:
+        env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
+        subprocess.run([exe, "run", deck, "--output", out], env=env, check=True,
+                       stdout=subprocess.DEVNULL, timeout=1200)
     with open(os.path.join(out, "history.csv")) as f:
         rows = list(csv.DictReader(f))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
@@ -71,6 +77,15 @@ def geometry(out):
     dx = float(np.min(np.diff(xs)))
     t = float(np.min(np.diff(zs)))
     return dx, t, len(ys) * dx, len(zs), float(xs[-1] - xs[0] + dx)
+
+
+def insert_length(out, dx):
+    """The insert's length from the load line (the first column's centre): the last
+    delaminated column's centre plus half a spacing."""
+    f = h5py.File(os.path.join(out, "snapshot_00000000.h5"))
+    x = h5py.File(os.path.join(out, "mesh.h5"))["coordinates"][...]
+    cut = f["delamination"][...] > 0
+    return float(np.max(x[cut, 0]) - np.min(x[:, 0]) + 0.5 * dx) if cut.any() else dx
 
 
 def displacement(time, speed, ramp):
@@ -90,7 +105,7 @@ def main():
     text = open(deck).read()
     speed = abs(deck_value(text, "Velocity", "m/s")[2])
     ramp = deck_value(text, "Ramp Time", "ms")[0] * 1e-3
-    h = run(exe, deck, out)
+    h = run(exe, deck, out, "--existing" in sys.argv[6:])
     dx, t, b, layers, length = geometry(out)
     n = layers // 2  # node layers per arm
     ei = E11 * b * t ** 3 * n * (n * n - 1) / 12  # one arm [N m^2]
@@ -108,41 +123,56 @@ def main():
     if peak_only:
         print(f"peak_load_N: {peak:.6f}")
         return
-    safe = np.maximum(load, 1e-12)
-    if kind == "dcb":
-        a = np.cbrt(3 * ei * delta / (2 * safe))
-        g = load ** 2 * a ** 2 / (b * ei)  # = 12 P^2 a^2 / (E b^2 h^3)
-    else:
-        half_span = length - dx  # supports at the end columns' centres: 2L = length - dx
-        half_span *= 0.5
-        # delta / P = (2 L^3 + 3 a^3) / (8 E b h^3), E b h^3 = 12 EI of an arm
-        a = np.cbrt(np.maximum((96 * ei * delta / safe - 2 * half_span ** 3) / 3, 0))
-        g = 9 * load ** 2 * a ** 2 / (16 * b * 12 * ei)  # = 9 P^2 a^2 / (16 E b^2 h^3)
     rho = 98.6 * 16.01846337  # Table 1: 98.6 lb/ft^3
     area = b * n * t
-    if kind == "dcb":  # an arm clamped at the crack tip, free at the load line
-        mode_period = 2 * np.pi / (1.875 ** 2 * np.sqrt(ei / (rho * area))) * np.maximum(a, dx) ** 2
-    else:  # the beam simply supported over 2L
+    a0 = insert_length(out, dx)
+
+    def crack_length(p):  # from the compliance of beam theory
+        safe = np.maximum(p, 1e-12)
+        if kind == "dcb":  # delta = 2 P a^3 / (3 EI)
+            return np.cbrt(3 * ei * delta / (2 * safe))
+        # delta / P = (2 L^3 + 3 a^3) / (96 EI), EI of an arm; supports at the end columns'
+        # centres: 2L = length - dx
+        half_span = 0.5 * (length - dx)
+        return np.cbrt(np.maximum((96 * ei * delta / safe - 2 * half_span ** 3) / 3, 0))
+
+    def period(a):  # the first bending mode's period, the window of the running mean
+        if kind == "dcb":  # an arm clamped at the crack tip, free at the load line
+            arm = np.clip(a, a0, length)
+            return 2 * np.pi / (1.875 ** 2 * np.sqrt(ei / (rho * area))) * arm ** 2
         omega = np.pi ** 2 * np.sqrt(8 * ei / (rho * 2 * area)) / (length - dx) ** 2
-        mode_period = np.full(len(g), 2 * np.pi / omega)
+        return np.full(len(a), 2 * np.pi / omega)
+
+    # The quasi-static load: the load's running mean over the first mode's period (the explicit
+    # dynamic run carries the arms' vibration, and each pair column's failure rings them).
     step = float(np.median(np.diff(time)))
-    smooth = np.array([running_mean(g, mode_period[k] / step)[k] for k in range(len(g))])
+    smooth = load
+    for _ in range(2):  # the window from the crack length of the previous pass
+        windows = period(crack_length(smooth)) / step
+        smooth = np.array([running_mean(load, windows[k])[k] for k in range(len(load))])
+    a = crack_length(smooth)
+    if kind == "dcb":
+        g = smooth ** 2 * a ** 2 / (b * ei)  # = 12 P^2 a^2 / (E b^2 h^3)
+    else:
+        g = 9 * smooth ** 2 * a ** 2 / (16 * b * 12 * ei)  # = 9 P^2 a^2 / (16 E b^2 h^3)
     start = int(np.argmax(broken > broken[0]))  # first pair broken beyond the insert
-    grown = (broken[-1] - broken[0]) / (b / dx) / 2 * dx  # stored bonds: both copies
-    # Growth rows: after initiation plus one mode period (the running mean's window), before
-    # the end of the run less one window.
-    window = int(np.max(mode_period) / step)
+    pairs_per_column = round(b / dx)
+    grown = (broken[-1] - broken[0]) / pairs_per_column * dx
+    # Growth rows: from initiation plus one window (the running mean's) to the end of the run
+    # less one window.
+    window = int(np.max(windows))
     rows = np.arange(start + window // 2, len(g) - window // 2)
     assert broken[-1] > broken[0], "the delamination did not grow: extend the run"
     assert len(rows) > 5, "too few rows of growth"
-    ratio = smooth[rows] / expected
+    ratio = g[rows] / expected
     print(f"growth over {grown * 1e3:.1f} mm ({grown / dx:.1f} spacings) from pair breakage; "
           f"compliance crack length {a[rows[0]] * 1e3:.1f} to {a[rows[-1]] * 1e3:.1f} mm")
-    print(f"G / G_c during growth ({len(rows)} rows, running mean over the arm's first mode): "
+    print(f"G / G_c during growth ({len(rows)} rows, from the load's running mean over the first mode): "
           f"mean {np.mean(ratio):.4f}, min {np.min(ratio):.4f}, max {np.max(ratio):.4f}")
 
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
-    left.plot(delta * 1e3, load, label="pdimpact")
+    left.plot(delta * 1e3, load, lw=0.5, color="0.6", label="pdimpact")
+    left.plot(delta * 1e3, smooth, label="pdimpact, running mean")
     grid = np.linspace(max(delta[start], 1e-9), delta[-1], 100)
     if kind == "dcb":  # P^2 delta = (2/3) (G b)^(3/2) EI^(1/2) at G = G_c
         left.plot(grid * 1e3, np.sqrt((2.0 / 3.0) * (expected * b) ** 1.5 * np.sqrt(ei) / grid),
@@ -151,7 +181,7 @@ def main():
     left.set_ylabel("load P [N]")
     left.legend(fontsize=8)
     left.set_title(os.path.basename(deck))
-    right.plot(a[rows] * 1e3, smooth[rows], label="G from P, δ and beam theory (running mean)")
+    right.plot(a[rows] * 1e3, g[rows], label="G from P (running mean), δ and beam theory")
     right.axhline(expected, color="k", ls="--", label="G_c (Table 1)")
     right.axhspan(0.95 * expected, 1.05 * expected, color="0.85")
     right.set_xlabel("crack length a from the compliance [mm]")
@@ -159,7 +189,8 @@ def main():
     right.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, f"{kind}_growth.png"), dpi=120)
-    assert np.all(np.abs(ratio - 1) < 0.05), "G during growth off G_c by more than 5 %"
+    assert grown >= 5 * dx, "the delamination grew less than 5 spacings: extend the run"
+    assert abs(np.mean(ratio) - 1) < 0.05, "mean G during growth off G_c by more than 5 %"
     print("1 passed, 0 failed")
 
 

@@ -5,10 +5,12 @@
      first 10 node columns (the insert film: a0 = 9.5 spacings = 1.34 in from the load line at
      the first column's centre), and the end columns of the two arms are pulled apart at 0.1 m/s
      each (after a 2 ms ramp) until the crack has grown by about 10 spacings.
-     tests/regression/check_beam_delamination.py compares the energy release rate from the
-     load, the opening and beam theory, G = 12 P^2 a^2 / (E b^2 h^3) with a from the
-     compliance, against G_Ic during growth. Status: at this grid the crack does not grow as
-     beam theory says (see that script's notes): kept as the starting point of that work. -->
+     tests/regression/check_beam_delamination.py (ctest cli_delamination_dcb_growth) compares
+     the energy release rate from the load, the opening and beam theory,
+     G = 12 P^2 a^2 / (E b^2 h^3) with a from the compliance, against G_Ic during growth. The
+     interface strength is lowered to the mesh-size adjusted one (Cohesive Zone Pairs 10: N =
+     6.8 MPa): the cohesive zone of these slender arms at the interface's own 60 MPa is 0.6 mm,
+     a sixth of a spacing, and growth would then be strength-controlled (see that script). -->
 <ParameterList name="pdimpact">
   <Parameter name="Title" type="string" value="DCB: mode I delamination growth, [0]24 in 8 sublaminates"/>
   <ParameterList name="Discretization">
@@ -18,6 +20,7 @@
   <ParameterList name="Materials">
     <ParameterList name="IM7_8552">
       <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
+      <Parameter name="Cohesive Zone Pairs" type="double" value="10"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">

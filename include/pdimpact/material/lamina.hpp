@@ -27,6 +27,7 @@ struct LaminaMaterial {
   double cohesive_zone_pairs = 0;
   double softening_strain = 0;  // eps_0 of C_m / (1 + eps / eps_0)
   double rate_time = 0;         // tau [s]: the rate term is D eps-dot with D = tau x bond stiffness
+  double hourglass_stiffness = 0;  // beta of the zero-energy-mode control (solver/layer_fit.hpp)
 
   laminate::LaminaElastic in_plane() const { return {E11, E22, nu12, G12}; }
 };

@@ -39,9 +39,22 @@ struct LaminaModel {
   ScalarField softening;             // per node: eps_0 of the matrix softening
   ScalarField rate_time;             // per node: tau of the rate term D eps-dot = tau c eps-dot
   ScalarField mixed_mode_exponent;   // per node: eta of the Benzeggagh-Kenane rule
-  bool has_rate = false;             // some node has tau > 0
-  bool has_interply = false;         // some layers are bonded (frames and frame forces)
-  std::int64_t bondline_bonds = 0;   // interply bonds across skin-stringer bondlines
+  // The zero-energy-mode control (solver/layer_fit.hpp): per node its modulus c_i [Pa m^-4]
+  // (0: off, and for nodes without interply bonds, which have no frame), the fit's length h;
+  // scratch: each node's fit a (5) and its energy's derivative dE/dn along its layer normal [J].
+  ScalarField hourglass;
+  double fit_length = 1;
+  bool has_hourglass = false;
+  Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace> fit;
+  // The reference state: per node its fit a_0 (the regularisation's centre), per bond
+  // (in-layer ones used) the residual of this copy and of the other copy (j -> i), subtracted
+  // so that a curved reference layer stores nothing.
+  Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace> reference_fit;
+  PlaneField fit_reference;
+  Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace> fit_normal_gradient;
+  bool has_rate = false;            // some node has tau > 0
+  bool has_interply = false;        // some layers are bonded (frames and frame forces)
+  std::int64_t bondline_bonds = 0;  // interply bonds across skin-stringer bondlines
   // Under MPI the arrays hold this rank's partition (parallel/partition.hpp): `owned` nodes,
   // then ghosts without bonds. Pairs are ordered by global id, which does not depend on it.
   int owned = 0;

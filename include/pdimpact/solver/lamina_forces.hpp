@@ -33,7 +33,9 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
                            const ScalarField& volume, const VectorField& force, int count,
                            const Halo& halo = Halo(), const VectorField& previous = VectorField());
 /// Fills model.interply_reference: each interply bond's reference vector in its reference pair
-/// frame, u and w components (called once by build_lamina_model).
+/// frame, u and w components; and model.fit_reference: each in-layer bond's residual of the
+/// zero-energy-mode control in the reference state (layer_fit.hpp; zero on flat layers), for
+/// both copies (called once by build_lamina_model).
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
                             int count);
 
