@@ -165,7 +165,7 @@ struct LaminaView {
     for (int d = 0; d < 3; ++d) force(i, d) += f[d];
   }
 
-  /// The control's energy density of node i [J/m^3]: c_i / 2 (sum w r^2 + lambda |a|^2).
+  /// The control's energy density of node i [J/m^3]: c_i / 2 (sum w r^2 + lambda |a - a_0|^2).
   KOKKOS_INLINE_FUNCTION double hourglass_energy(int i) const {
     if (!(m.hourglass(i) > 0)) return 0;
     const double* a = &m.fit(i, 0);
