@@ -108,34 +108,34 @@ struct LaminaView {
   /// Pass 1b for node i (zero-energy-mode control, after its frame): the quadratic fit a of
   /// the transverse components n_i . Y of its intact in-layer bonds, weights V_j / |xi|
   /// (layer_fit.hpp), into m.fit, and its energy's dE/dn_i = V_i c_i sum w r Y into
-  /// m.fit_normal_gradient. Broken means broken before this step, as for the frames: pass 3
-  /// breaks bonds after the fit.
+  /// m.fit_normal_gradient, in one pass over the bonds (sum w r Y = sum w z Y - sum_k a_k
+  /// sum w P_k Y). Broken means broken before this step, as for the frames: pass 3 breaks
+  /// bonds after the fit.
   KOKKOS_INLINE_FUNCTION void quadratic_fit(int i) const {
     if (!(m.hourglass(i) > 0)) return;
     double n[3], M[layer_fit::kMoments] = {}, q[layer_fit::kTerms] = {}, a[layer_fit::kTerms];
+    double zy[3] = {0, 0, 0}, py[layer_fit::kTerms][3] = {};
     layer_normal(i, n);
-    const auto begin = m.bonds.offsets(i), end = m.interply_begin(i);
-    for (auto b = begin; b < end; ++b) {
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
       if (m.bonds.broken(b)) continue;
       const int j = m.bonds.neighbors(b);
       double P[layer_fit::kTerms], Y[3];
       fit_terms(i, j, P, Y);
-      layer_fit::accumulate(volume(j) * m.bonds.inv_length(b), P, transverse(b, n, Y), M, q);
+      const double w = volume(j) * m.bonds.inv_length(b), z = transverse(b, n, Y);
+      layer_fit::accumulate(w, P, z, M, q);
+      for (int d = 0; d < 3; ++d) {
+        zy[d] += w * z * Y[d];
+        for (int k = 0; k < layer_fit::kTerms; ++k) py[k][d] += w * P[k] * Y[d];
+      }
     }
     layer_fit::solve(M, q, &m.reference_fit(i, 0), a);
-    double g[3] = {0, 0, 0};
-    for (auto b = begin; b < end; ++b) {
-      if (m.bonds.broken(b)) continue;
-      const int j = m.bonds.neighbors(b);
-      double P[layer_fit::kTerms], Y[3];
-      fit_terms(i, j, P, Y);
-      const double wr =
-          volume(j) * m.bonds.inv_length(b) * layer_fit::residual(a, P, transverse(b, n, Y));
-      for (int d = 0; d < 3; ++d) g[d] += wr * Y[d];
+    const double scale = volume(i) * m.hourglass(i);
+    for (int d = 0; d < 3; ++d) {
+      double g = zy[d];
+      for (int k = 0; k < layer_fit::kTerms; ++k) g -= a[k] * py[k][d];
+      m.fit_normal_gradient(i, d) = scale * g;
     }
     for (int k = 0; k < layer_fit::kTerms; ++k) m.fit(i, k) = a[k];
-    const double scale = volume(i) * m.hourglass(i);
-    for (int d = 0; d < 3; ++d) m.fit_normal_gradient(i, d) = scale * g[d];
   }
 
   /// Pass 3b for node i (zero-energy-mode control), added to `force`: sum over its intact
