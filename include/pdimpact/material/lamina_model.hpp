@@ -46,12 +46,12 @@ struct LaminaModel {
   double fit_length = 1;
   bool has_hourglass = false;
   Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace> fit;
+  Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace> fit_normal_gradient;
   // The reference state: per node its fit a_0 (the regularisation's centre), per bond
   // (in-layer ones used) the residual of this copy and of the other copy (j -> i), subtracted
   // so that a curved reference layer stores nothing.
   Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace> reference_fit;
   PlaneField fit_reference;
-  Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace> fit_normal_gradient;
   bool has_rate = false;            // some node has tau > 0
   bool has_interply = false;        // some layers are bonded (frames and frame forces)
   std::int64_t bondline_bonds = 0;  // interply bonds across skin-stringer bondlines
