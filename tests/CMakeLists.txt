@@ -62,11 +62,11 @@ add_test(NAME cli_shot_outcome_rules
 add_test(NAME cli_impact_outcomes_laminate
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
-          ${CMAKE_CURRENT_BINARY_DIR}/impact_check_laminate 30.48 243.84)
+          ${CMAKE_CURRENT_BINARY_DIR}/impact_check_laminate 30.48 243.84 --balance 0.01)
 add_test(NAME cli_impact_outcomes_stringer
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_impact_outcomes.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
-          ${CMAKE_CURRENT_BINARY_DIR}/impact_check_stringer 30.48 243.84)
+          ${CMAKE_CURRENT_BINARY_DIR}/impact_check_stringer 30.48 243.84 --balance 0.01)
 add_test(NAME cli_threads_1_vs_2_impact
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_impact)

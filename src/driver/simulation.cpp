@@ -529,10 +529,10 @@ std::size_t Simulation::node_bytes() const {
                           m.dilatation_term, m.breakage_energy, m.hourglass}) {
       bytes += v.span() * sizeof(double);
     }
-    bytes +=
-        (m.layer.span() + m.frame_stress.span() + m.fit.span() + m.fit_normal_gradient.span()) *
-            sizeof(double) +
-        (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
+    bytes += (m.layer.span() + m.frame_stress.span() + m.frame_before.span() + m.fit.span() +
+              m.fit_normal_gradient.span()) *
+                 sizeof(double) +
+             (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
   }
   return bytes;
 }

@@ -452,6 +452,8 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.layer = Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
+  model.frame_before =
+      Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_before", n);
   std::vector<std::int64_t> slot(n + 1, 0);
   for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
   model.interply_slot = to_device(slot, "pdimpact::lamina_interply_slot");

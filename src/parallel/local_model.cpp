@@ -105,6 +105,7 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   m.fit_normal_gradient = take_rows(model.fit_normal_gradient, rows);
   m.layer = take_rows(model.layer, rows);
   m.frame_stress = take_rows(model.frame_stress, rows);
+  m.frame_before = take_rows(model.frame_before, rows);
 
   // Interply bonds, slots and pairs: a local pair for each pair with an owned end.
   const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.offsets);

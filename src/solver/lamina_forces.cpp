@@ -165,14 +165,16 @@ struct LaminaView {
     for (int d = 0; d < 3; ++d) force(i, d) += f[d];
   }
 
-  /// The control's energy density of node i [J/m^3]: c_i / 2 (sum w r^2 + lambda |a - a_0|^2).
-  KOKKOS_INLINE_FUNCTION double hourglass_energy(int i) const {
+  /// The control's energy density of node i [J/m^3]: c_i / 2 (sum w r^2 + lambda |a - a_0|^2),
+  /// with the bonds pass 3 has just broken where `with_breaking` (as this step's fit has them).
+  KOKKOS_INLINE_FUNCTION double hourglass_energy(int i, bool with_breaking = false) const {
     if (!(m.hourglass(i) > 0)) return 0;
     const double* a = &m.fit(i, 0);
     double n[3], sum = 0, trace = 0;
     layer_normal(i, n);
     for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
-      if (m.bonds.broken(b)) continue;
+      const std::uint8_t state = m.bonds.broken(b);
+      if (state == 1 || (state == kBreaking && !with_breaking)) continue;
       double P[layer_fit::kTerms], Y[3];
       fit_terms(i, m.bonds.neighbors(b), P, Y);
       const double r = layer_fit::residual(a, P, transverse(b, n, Y));
@@ -192,15 +194,29 @@ struct LaminaView {
     s[3] = c13 * sn * sn + c23 * c * c;
   }
 
-  /// The frame of the pair i, j (layer_frame.hpp).
-  KOKKOS_INLINE_FUNCTION layer_frame::PairFrame pair_frame(int i, int j) const {
-    double ti[3], ni[3], tj[3], nj[3];
+  /// Node i's frame vectors t and n: this step's, or with `before` the ones pass 4 saved before
+  /// this step's breaks changed them.
+  KOKKOS_INLINE_FUNCTION void frame_vectors(int i, bool before, double t[3], double n[3]) const {
     for (int d = 0; d < 3; ++d) {
-      ti[d] = m.layer(i, layer_frame::kT + d);
-      ni[d] = m.layer(i, layer_frame::kN + d);
-      tj[d] = m.layer(j, layer_frame::kT + d);
-      nj[d] = m.layer(j, layer_frame::kN + d);
+      t[d] = before ? m.frame_before(i, d) : m.layer(i, layer_frame::kT + d);
+      n[d] = before ? m.frame_before(i, 3 + d) : m.layer(i, layer_frame::kN + d);
     }
+  }
+  KOKKOS_INLINE_FUNCTION bool frame_changed(int i) const {
+    bool changed = false;
+    for (int d = 0; d < 3; ++d) {
+      changed |= m.frame_before(i, d) != m.layer(i, layer_frame::kT + d);
+      changed |= m.frame_before(i, 3 + d) != m.layer(i, layer_frame::kN + d);
+    }
+    return changed;
+  }
+
+  /// The frame of the pair i, j (layer_frame.hpp), from the saved frames with `before`.
+  KOKKOS_INLINE_FUNCTION layer_frame::PairFrame pair_frame(int i, int j,
+                                                           bool before = false) const {
+    double ti[3], ni[3], tj[3], nj[3];
+    frame_vectors(i, before, ti, ni);
+    frame_vectors(j, before, tj, nj);
     return layer_frame::pair_frame(ti, ni, tj, nj);
   }
 
@@ -462,8 +478,8 @@ struct LaminaView {
     account_breakage(i);
   }
 
-  /// After pass 3 for node i: the bonds it broke this step (marked kBreaking) are marked broken
-  /// and what velocity Verlet loses with them is added to its breakage energy: each copy half of
+  /// After pass 3 for node i: what velocity Verlet loses with the bonds it broke this step
+  /// (marked kBreaking until pass 4) is added to its breakage energy: each copy half of
   /// what the bond held at the previous step's strain e' plus half its force's work from there,
   /// |xi| V_i V_j [w(e') + w'(e') (e - e') / 2] / 2 (the kick before the break used the force at
   /// e', the one after uses none; at e' = e it is the energy at this step's strain, which
@@ -475,7 +491,6 @@ struct LaminaView {
     for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
       if (m.bonds.broken(b) != kBreaking) continue;
       any = true;
-      m.bonds.broken(b) = 1;
       const Bond s = bond(i, b);
       double before = s.eps;
       if (previous.extent(0) > 0) {
@@ -495,6 +510,51 @@ struct LaminaView {
     const double after = mi > 0 ? theta - 2.0 * dil / mi : 0.0;
     m.breakage_energy(i) +=
         volume(i) * (lost + 0.5 * m.dilatation(i) * (theta * theta - after * after));
+  }
+
+  /// Pass 4a for node i, where pass 3 broke some of its in-layer bonds: they leave its frame's
+  /// gradient and its control's fit, which changes, at this step's positions, its control
+  /// energy and its pairs' shear energy (not the bonds' own, counted in pass 3). Recomputes its
+  /// passes 1 and 1b without them, adds its control energy's drop to its breakage energy (the
+  /// pairs' in pass 4b) and marks them broken. (Counted at this step's positions, as the
+  /// bonds' own energy was before velocity Verlet's count: to first order in the step.)
+  KOKKOS_INLINE_FUNCTION void refit(int i) const {
+    bool any = false;
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+      any |= m.bonds.broken(b) == kBreaking;
+    }
+    if (!any) return;
+    if (m.interply_begin(i) != m.bonds.offsets(i + 1)) {  // only nodes with pairs have frames
+      const double before = hourglass_energy(i, true);
+      kinematics(i);
+      if (m.has_hourglass) quadratic_fit(i);
+      m.breakage_energy(i) += volume(i) * (before - hourglass_energy(i));
+    }
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+      if (m.bonds.broken(b) == kBreaking) m.bonds.broken(b) = 1;
+    }
+  }
+
+  /// Pass 4b for node i: half the drop of the shear energy of each of its intact pairs whose
+  /// frame pass 4a turned at either end (the other end counts the other half), into its
+  /// breakage energy. Each half is its end's share of energy_density's pair energy.
+  KOKKOS_INLINE_FUNCTION void refit_pairs(int i) const {
+    double released = 0;
+    for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
+      if (m.bonds.broken(b)) continue;
+      const int j = m.bonds.neighbors(b);
+      if (!frame_changed(i) && !frame_changed(j)) continue;
+      const Bond s = bond(i, b);
+      const int pair = pair_of(i, b);
+      const double il = m.bonds.inv_length(b);
+      double g0[3], t0[3], g1[3], t1[3];
+      interply_shear(i, j, pair, pair_frame(i, j, true), s.yy, il, g0, t0);
+      interply_shear(i, j, pair, pair_frame(i, j), s.yy, il, g1, t1);
+      const double keep = 1 - m.interply_damage(b);
+      released += 0.25 * keep * (g0[0] * t0[0] + g0[1] * t0[1] - g1[0] * t1[0] - g1[1] * t1[1]) *
+                  s.length * volume(i) * volume(j);
+    }
+    if (released != 0) m.breakage_energy(i) += released;
   }
 
   KOKKOS_INLINE_FUNCTION double energy_density(int i) const {
@@ -531,6 +591,30 @@ void kinematics(const LaminaView& v, int count) {
         "pdimpact::lamina_quadratic_fit", NodeRange(0, count),
         KOKKOS_LAMBDA(int i) { v.quadratic_fit(i); });
   }
+}
+
+/// Pass 4 (after pass 3's breaks): what the breaks released through the frames and the fits
+/// they change. The frames are saved (ghosts included, as the halo left them), the breaking
+/// nodes refit, and the changed frames sent to the ghosts for the pairs' count.
+void account_refit(const LaminaView& v, int count, const Halo& halo) {
+  const LaminaModel& m = v.m;
+  if (m.has_interply) {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_save_frames", NodeRange(0, static_cast<int>(m.layer.extent(0))),
+        KOKKOS_LAMBDA(int i) {
+          for (int d = 0; d < 3; ++d) {
+            m.frame_before(i, d) = m.layer(i, layer_frame::kT + d);
+            m.frame_before(i, 3 + d) = m.layer(i, layer_frame::kN + d);
+          }
+        });
+  }
+  Kokkos::parallel_for(
+      "pdimpact::lamina_refit", NodeRange(0, count), KOKKOS_LAMBDA(int i) { v.refit(i); });
+  if (!m.has_interply) return;
+  halo.exchange(m.layer);
+  Kokkos::parallel_for(
+      "pdimpact::lamina_refit_pairs", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { v.refit_pairs(i); });
 }
 
 /// The zero-energy-mode control's reference state (layer_fit.hpp): the fit of each node's
@@ -597,6 +681,7 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
         "pdimpact::lamina_in_layer_forces", NodeRange(0, count),
         KOKKOS_LAMBDA(int i) { v.in_layer_forces<false>(i, force); });
   }
+  account_refit(v, count, halo);
 }
 
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,

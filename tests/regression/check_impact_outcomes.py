@@ -5,10 +5,15 @@ xml/impact/flat_panel_quick.xml, xml/impact/stringer_panel_quick.xml):
 - with --series, `pdimpact v50` on those two speeds writes its table, V50 bracket (their middle),
   fit and plots; cut back to its first shot, `--resume` takes that shot from the table, runs the
   second again and gives the same result;
-- with --mpiexec "<launcher>", all of it on MPI ranks (1 thread each).
+- with --mpiexec "<launcher>", all of it on MPI ranks (1 thread each);
+- with --balance <tolerance>, each run's energy balance (history.csv: kinetic + strain +
+  impactor + contact + short-range + breakage + viscous, total_energy_J) at its end against the
+  impact energy. On the quick composite panel the zero-energy-mode control's energy that leaves
+  with the broken bonds (solver/lamina_forces.hpp, pass 4) was once not counted: at 800 ft/s
+  the total then ended about 9 % low after 0.1 ms.
 
 usage: check_impact_outcomes.py <pdimpact> <deck> <work directory> <low> <high> [--series]
-                                [--mpiexec "<launcher>"]
+                                [--mpiexec "<launcher>"] [--balance <tolerance>]
        (speeds in m/s; they replace the deck's impactor velocity "0 0 -<v> <unit>")
 """
 import re
@@ -52,6 +57,13 @@ def main():
         assert (residual < 0) == (expected == "rebound"), residual
         print(f"{speed} m/s: {s['outcome']}, residual {residual:.2f} m/s, "
               f"residual energy {float(s['residual_energy_fraction']):.3f}")
+        if "--balance" in options:
+            with open(os.path.join(out, "history.csv")) as f:
+                rows = list(csv.DictReader(f))
+            error = float(rows[-1]["total_energy_J"]) / float(rows[0]["total_energy_J"]) - 1
+            print(f"  energy balance at {float(rows[-1]['time_s']) * 1e3:.3f} ms: {error:+.2e} "
+                  f"of the impact energy")
+            assert abs(error) < float(options[options.index("--balance") + 1]), error
 
     if "--series" not in options:
         print("1 passed, 0 failed")

@@ -17,11 +17,13 @@
 //    velocity field (6000/s along x, -2000/s along y) breaks fibre and matrix bonds; kinetic +
 //    strain + breakage dissipation (+ viscous, with the rate term) stays the initial kinetic
 //    energy within 2e-3 (velocity Verlet's own error at these rates is ~5e-4 without breakage;
-//    breakage is counted as velocity Verlet loses it, see account_breakage; measured 1.7e-4 and
-//    -9e-5), while the breakage part is over 20 % of it, so that leaving it out fails. Its
+//    breakage is counted as velocity Verlet loses it, see account_breakage; measured 1.6e-4 and
+//    -3e-5), while the breakage part is over 20 % of it, so that leaving it out fails. (The
+//    control's energy that leaves with broken bonds, pass 4, is small here; it shows on
+//    impacts: cli_impact_outcomes_laminate.) Its
 //    layers thrown apart (30,000/s through the thickness) break every interply pair within 3 or
 //    4 steps, where velocity Verlet's own energy identity is off by O(dt^2 dF^2 / m): within
-//    2e-2 (measured 9e-3; counting the cohesive law's damage at the step's separation gave
+//    2e-2 (measured 7e-3; counting the cohesive law's damage at the step's separation gave
 //    +16 %). (Slow opening and sliding, against the supports' work: cli_delamination_mode_I/II.)
 #include <gtest/gtest.h>
 

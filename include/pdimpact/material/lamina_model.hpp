@@ -76,8 +76,9 @@ struct LaminaModel {
   double normal_strength_min = 0, normal_strength_max = 0;
   double shear_strength_min = 0, shear_strength_max = 0;
   // Per node, cumulative [J]: the strain energy its in-layer bonds held when they broke (with
-  // the change of its dilatation energy), and the cohesive law's dissipation of the interply
-  // pairs it computes (lamina_forces.hpp), so that the energy balance closes. A restart
+  // the change of its dilatation energy, of its control energy and of its pairs' shear energy
+  // as its frame turns), and the cohesive law's dissipation of the interply pairs it computes
+  // (lamina_forces.hpp), so that the energy balance closes. A restart
   // carries the earlier total in breakage_energy_before (on rank 0).
   ScalarField breakage_energy;
   double breakage_energy_before = 0;
@@ -87,6 +88,9 @@ struct LaminaModel {
   // Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
   Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace> layer;
   Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_stress;
+  // Scratch: each node's t and n before this step's breaks changed the frames (the count of
+  // what the breaks released, lamina_forces.hpp).
+  Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_before;
 
   struct LayerReport {
     std::string region;

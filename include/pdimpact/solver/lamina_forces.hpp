@@ -16,7 +16,11 @@
 //      makes none. Also the node's frame stress Q = dE/dF K^-1 of the shear energy;
 //   3, per node, in-layer bonds: [c eps + 2 |xi| (k_i theta_i / m_i + k_j theta_j / m_j)] e V_j,
 //      with the matrix micromodulus softened to c / (1 + eps / eps_0) in tension, plus the frame
-//      forces (Q_i / V_i + Q_j / V_j) p w, so that the force is the exact energy gradient.
+//      forces (Q_i / V_i + Q_j / V_j) p w, so that the force is the exact energy gradient;
+//   4, per node where pass 3 broke in-layer bonds: they leave the node's frame and fit, whose
+//      change alters its control energy and its pairs' shear energy at fixed positions; that
+//      drop joins the breakage energy (without it a panel's balance drifted by 3-4 % of the
+//      impact energy: flat panel, README "Results").
 // Every pass sums each node's own bonds in list order: thread-count independent.
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/material/lamina_model.hpp"
