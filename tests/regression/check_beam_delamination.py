@@ -35,7 +35,8 @@ and the cracked beam was 2.2 times as compliant as beam theory; now 1.67 (Willia
 correction for this laminate gives about 1.5).
 
 usage: check_beam_delamination.py <pdimpact> <deck> <output directory> <dcb|enf> <G_c in-lbf/in^2>
-       [--peak-only]   (dcb: print the peak load only, for the smearing comparison)
+       [--peak-only]   (print the peak loads only, raw and of the running mean, and the load at
+                        initiation: for the smearing comparison, README "Lamina bond model")
        [--existing]    (analyse the output directory of an earlier run of the deck)
 """
 import csv
@@ -120,9 +121,6 @@ def main():
     peak = float(np.max(load))
     print(f"{kind}: {layers} node layers (t = {t * 1e3:.4f} mm), width {b * 1e3:.2f} mm, "
           f"arm EI {ei:.4g} N m^2; peak load {peak:.3f} N at delta {delta[np.argmax(load)] * 1e3:.3f} mm")
-    if peak_only:
-        print(f"peak_load_N: {peak:.6f}")
-        return
     rho = 98.6 * 16.01846337  # Table 1: 98.6 lb/ft^3
     area = b * n * t
     a0 = insert_length(out, dx)
@@ -156,12 +154,20 @@ def main():
     else:
         g = 9 * smooth ** 2 * a ** 2 / (16 * b * 12 * ei)  # = 9 P^2 a^2 / (16 E b^2 h^3)
     start = int(np.argmax(broken > broken[0]))  # first pair broken beyond the insert
+    if peak_only:  # the vibration-free peak (the raw one rings with the arms)
+        print(f"peak of the load's running mean {np.max(smooth):.3f} N; at initiation "
+              f"{smooth[start]:.3f} N")
+        return
     pairs_per_column = round(b / dx)
     grown = (broken[-1] - broken[0]) / pairs_per_column * dx
     # Growth rows: from initiation plus one window (the running mean's) to the end of the run
     # less one window.
     window = int(np.max(windows))
     rows = np.arange(start + window // 2, len(g) - window // 2)
+    if kind == "enf":  # the closed form holds while the crack tip is short of the load point
+        rows = rows[a[rows] < 0.5 * (length - dx) - dx]
+    print(f"initiation (first pair broken beyond the insert): load {smooth[start]:.2f} N, "
+          f"G / G_c {g[start] / expected:.4f}")
     assert broken[-1] > broken[0], "the delamination did not grow: extend the run"
     assert len(rows) > 5, "too few rows of growth"
     ratio = g[rows] / expected

@@ -4,7 +4,10 @@
      interface is cut from the left end over 15 columns (a0 = 14.5 spacings from the support,
      a0 / L = 0.74: growth under a displacement-controlled load is stable only above about 0.7).
      tests/regression/check_beam_delamination.py compares G = 9 P^2 a^2 / (16 E b^2 h^3), a from
-     the compliance, with G_IIc during growth. Status: not yet run to growth (see dcb.xml). -->
+     the compliance, with G_IIc during growth. Status: growth not shown at this grid (README,
+     "Delamination growth"): with the interface's own S = 90 MPa nothing grows up to about
+     4 G_IIc; with Cohesive Zone Pairs 10 the mode II cohesive zone is twice the 5-spacing
+     ligament. -->
 <ParameterList name="pdimpact">
   <Parameter name="Title" type="string" value="ENF: mode II delamination growth, [0]24 in 8 sublaminates"/>
   <ParameterList name="Discretization">
@@ -76,6 +79,10 @@
   <ParameterList name="Solver">
     <Parameter name="End Time" type="string" value="25 ms"/>
   </ParameterList>
+  <!-- The crack faces in contact (in the cracked part the upper arm rests on the lower one):
+       without it the arms pass through each other, the lower arm alone carries the left
+       support's reaction and the beam is 1.35 times as compliant as beam theory (1.01 with). -->
+  <ParameterList name="Short-Range Forces"/>
   <ParameterList name="Output">
     <Parameter name="Snapshots" type="int" value="4"/>
     <Parameter name="History Interval" type="int" value="100"/>
