@@ -540,10 +540,11 @@ struct LaminaView {
   /// breakage energy. Each half is its end's share of energy_density's pair energy.
   KOKKOS_INLINE_FUNCTION void refit_pairs(int i) const {
     double released = 0;
+    const bool turned = frame_changed(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
       if (m.bonds.broken(b)) continue;
       const int j = m.bonds.neighbors(b);
-      if (!frame_changed(i) && !frame_changed(j)) continue;
+      if (!turned && !frame_changed(j)) continue;
       const Bond s = bond(i, b);
       const int pair = pair_of(i, b);
       const double il = m.bonds.inv_length(b);
