@@ -530,7 +530,7 @@ std::size_t Simulation::node_bytes() const {
       bytes += v.span() * sizeof(double);
     }
     bytes += (m.layer.span() + m.frame_stress.span() + m.frame_before.span() + m.fit.span() +
-              m.fit_normal_gradient.span()) *
+              m.fit_normal_gradient.span() + m.fit_factor.span()) *
                  sizeof(double) +
              (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
   }

@@ -419,6 +419,8 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     model.fit = Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace>("pdimpact::lamina_fit", n);
     model.fit_normal_gradient = Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace>(
         "pdimpact::lamina_fit_normal_gradient", n);
+    model.fit_factor =
+        Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace>("pdimpact::lamina_fit_factor", n);
     model.reference_fit = Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace>(
         "pdimpact::lamina_reference_fit", n);
     model.fit_reference = PlaneField("pdimpact::lamina_fit_reference", new_neighbors.size());

@@ -103,6 +103,7 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   m.fit = take_rows(model.fit, rows);
   m.reference_fit = take_rows(model.reference_fit, rows);
   m.fit_normal_gradient = take_rows(model.fit_normal_gradient, rows);
+  m.fit_factor = take_rows(model.fit_factor, rows);
   m.layer = take_rows(model.layer, rows);
   m.frame_stress = take_rows(model.frame_stress, rows);
   m.frame_before = take_rows(model.frame_before, rows);

@@ -4,6 +4,7 @@
 
 #include "pdimpact/core/math.hpp"
 #include "pdimpact/material/interply_cohesive.hpp"
+#include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/solver/layer_fit.hpp"
 #include "pdimpact/solver/layer_frame.hpp"
 
@@ -15,6 +16,9 @@ namespace {
 constexpr int kPairDamage = 9;
 /// The broken flag of an in-layer bond pass 3 has just broken, until account_breakage counts it.
 constexpr std::uint8_t kBreaking = 2;
+/// Slots of LaminaModel::fit_factor after the factor: tr(M) and the key (1 + intact bonds).
+constexpr int kFitTrace = layer_fit::kMoments, kFitCount = layer_fit::kMoments + 1;
+static_assert(kFitCount + 1 == 17, "LaminaModel::fit_factor's width");
 
 /// Everything a lamina kernel reads, captured by value.
 struct LaminaView {
@@ -110,9 +114,13 @@ struct LaminaView {
   /// (layer_fit.hpp), into m.fit, and its energy's dE/dn_i = V_i c_i sum w r Y into
   /// m.fit_normal_gradient, in one pass over the bonds (sum w r Y = sum w z Y - sum_k a_k
   /// sum w P_k Y). Broken means broken before this step, as for the frames: pass 3 breaks
-  /// bonds after the fit.
+  /// bonds after the fit. The moments' factor is kept (fit_factor) while the intact set is.
   KOKKOS_INLINE_FUNCTION void quadratic_fit(int i) const {
     if (!(m.hourglass(i) > 0)) return;
+    double intact = 1;  // 1 + the intact bonds: the key of the cached factor
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) intact += !m.bonds.broken(b);
+    double* cache = &m.fit_factor(i, 0);
+    const bool refactor = cache[kFitCount] != intact;
     double n[3], M[layer_fit::kMoments] = {}, q[layer_fit::kTerms] = {}, a[layer_fit::kTerms];
     double zy[3] = {0, 0, 0}, py[layer_fit::kTerms][3] = {};
     layer_normal(i, n);
@@ -122,13 +130,21 @@ struct LaminaView {
       double P[layer_fit::kTerms], Y[3];
       fit_terms(i, j, P, Y);
       const double w = volume(j) * m.bonds.inv_length(b), z = transverse(b, n, Y);
-      layer_fit::accumulate(w, P, z, M, q);
+      if (refactor)
+        layer_fit::accumulate(w, P, z, M, q);
+      else
+        layer_fit::accumulate_data(w, P, z, q);
       for (int d = 0; d < 3; ++d) {
         zy[d] += w * z * Y[d];
         for (int k = 0; k < layer_fit::kTerms; ++k) py[k][d] += w * P[k] * Y[d];
       }
     }
-    layer_fit::solve(M, q, &m.reference_fit(i, 0), a);
+    if (refactor) {
+      cache[kFitTrace] = layer_fit::factor(M);
+      for (int k = 0; k < layer_fit::kMoments; ++k) cache[k] = M[k];
+      cache[kFitCount] = intact;
+    }
+    layer_fit::solve(cache, cache[kFitTrace], q, &m.reference_fit(i, 0), a);
     const double scale = volume(i) * m.hourglass(i);
     for (int d = 0; d < 3; ++d) {
       double g = zy[d];
@@ -512,6 +528,15 @@ struct LaminaView {
         volume(i) * (lost + 0.5 * m.dilatation(i) * (theta * theta - after * after));
   }
 
+  /// Whether pass 3 broke some of node i's in-layer bonds this step.
+  KOKKOS_INLINE_FUNCTION bool breaking(int i) const {
+    bool any = false;
+    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
+      any |= m.bonds.broken(b) == kBreaking;
+    }
+    return any;
+  }
+
   /// Pass 4a for node i, where pass 3 broke some of its in-layer bonds: they leave its frame's
   /// gradient and its control's fit, which changes, at this step's positions, its control
   /// energy and its pairs' shear energy (not the bonds' own, counted in pass 3). Recomputes its
@@ -519,11 +544,7 @@ struct LaminaView {
   /// pairs' in pass 4b) and marks them broken. (Counted at this step's positions, as the
   /// bonds' own energy was before velocity Verlet's count: to first order in the step.)
   KOKKOS_INLINE_FUNCTION void refit(int i) const {
-    bool any = false;
-    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
-      any |= m.bonds.broken(b) == kBreaking;
-    }
-    if (!any) return;
+    if (!breaking(i)) return;
     if (m.interply_begin(i) != m.bonds.offsets(i + 1)) {  // only nodes with pairs have frames
       const double before = hourglass_energy(i, true);
       kinematics(i);
@@ -584,13 +605,17 @@ struct LaminaView {
 
 /// Pass 1 (and 1b where the zero-energy-mode control is on) for the first `count` nodes.
 void kinematics(const LaminaView& v, int count) {
-  Kokkos::parallel_for(
-      "pdimpact::lamina_kinematics", NodeRange(0, count),
-      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
+  // The fit needs only the node's own frame: one kernel, while the node's bonds are in cache.
   if (v.m.has_hourglass) {
     Kokkos::parallel_for(
-        "pdimpact::lamina_quadratic_fit", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.quadratic_fit(i); });
+        "pdimpact::lamina_kinematics_and_fit", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+          v.kinematics(i);
+          v.quadratic_fit(i);
+        });
+  } else {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_kinematics", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.kinematics(i); });
   }
 }
 
@@ -598,6 +623,13 @@ void kinematics(const LaminaView& v, int count) {
 /// they change. The frames are saved (ghosts included, as the halo left them), the breaking
 /// nodes refit, and the changed frames sent to the ghosts for the pairs' count.
 void account_refit(const LaminaView& v, int count, const Halo& halo) {
+  // Most steps break nothing: then no frame or fit changes, and the pass (its frame copy, its
+  // halo exchange, its pair loop) is skipped on every rank alike.
+  std::int64_t breaking = 0;
+  Kokkos::parallel_reduce(
+      "pdimpact::lamina_breaking_nodes", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i, std::int64_t& sum) { sum += v.breaking(i) ? 1 : 0; }, breaking);
+  if (comm::sum(breaking) == 0) return;
   const LaminaModel& m = v.m;
   if (m.has_interply) {
     Kokkos::parallel_for(

@@ -47,6 +47,10 @@ struct LaminaModel {
   bool has_hourglass = false;
   Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace> fit;
   Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace> fit_normal_gradient;
+  // Cache of each node's fit matrix (layer_fit::factor): its factor L (15), tr(M), and 1 + the
+  // number of intact in-layer bonds it was made from (0: none yet). Bonds only break, so a
+  // changed count is a changed set, and the factor is remade then.
+  Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace> fit_factor;
   // The reference state: per node its fit a_0 (the regularisation's centre), per bond
   // (in-layer ones used) the residual of this copy and of the other copy (j -> i), subtracted
   // so that a curved reference layer stores nothing.
