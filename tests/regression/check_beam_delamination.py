@@ -34,6 +34,12 @@ growth at 1.07 G_Ic. Before the layers' zero-energy modes were controlled
 and the cracked beam was 2.2 times as compliant as beam theory; now 1.67 (Williams' root-rotation
 correction for this laminate gives about 1.5).
 
+enf.xml (not in ctest, about 30 min at 1 thread): a beam 80 columns long whose 7-spacing ligament
+holds the mode II zone at S = 30 MPa, sqrt(E11 h G_IIc) / S = 15 mm. Its growth is not an ENF's:
+the crack faces' node contact lets the upper arm fall through the lower one once they have slid
+by about 0.5 mm, before growth (README "Delamination growth"); the check's pass there means
+nothing.
+
 usage: check_beam_delamination.py <pdimpact> <deck> <output directory> <dcb|enf> <G_c in-lbf/in^2>
        [--peak-only]   (print the peak loads only, raw and of the running mean, and the load at
                         initiation: for the smearing comparison, README "Lamina bond model")
@@ -183,6 +189,13 @@ def main():
     if kind == "dcb":  # P^2 delta = (2/3) (G b)^(3/2) EI^(1/2) at G = G_c
         left.plot(grid * 1e3, np.sqrt((2.0 / 3.0) * (expected * b) ** 1.5 * np.sqrt(ei) / grid),
                   "k--", label="beam theory at G_Ic")
+    else:  # at G = G_c: P = sqrt(192 b EI G_c / 9) / a, delta = (2 L^3 + 3 a^3) P / (96 EI)
+        half_span = 0.5 * (length - dx)
+        cracks = np.linspace(a0, half_span, 100)
+        p_c = np.sqrt(192 * b * ei * expected / 9) / cracks
+        left.plot((2 * half_span ** 3 + 3 * cracks ** 3) * p_c / (96 * ei) * 1e3, p_c, "k--",
+                  label="beam theory at G_IIc, a0 to L")
+    left.set_ylim(0, 1.6 * np.max(smooth))  # the raw load's ringing can dwarf the mean
     left.set_xlabel("load-point displacement δ [mm]")
     left.set_ylabel("load P [N]")
     left.legend(fontsize=8)

@@ -1,13 +1,20 @@
 <!-- End-notched flexure (mode II delamination growth) at the paper's grid: the [0]24 beam of
-     dcb.xml (8 node layers, h = 0.0864 in per arm), 5.64 in long (40 x 4 nodes), on supports
-     under its end columns (span 2L = 39 spacings), pressed down at mid-span. The mid-plane
-     interface is cut from the left end over 15 columns (a0 = 14.5 spacings from the support,
-     a0 / L = 0.74: growth under a displacement-controlled load is stable only above about 0.7).
-     tests/regression/check_beam_delamination.py compares G = 9 P^2 a^2 / (16 E b^2 h^3), a from
-     the compliance, with G_IIc during growth. Status: growth not shown at this grid (README,
-     "Delamination growth"): with the interface's own S = 90 MPa nothing grows up to about
-     4 G_IIc; with Cohesive Zone Pairs 10 the mode II cohesive zone is twice the 5-spacing
-     ligament. -->
+     dcb.xml (8 node layers, h = 0.0864 in per arm), 11.28 in long (80 x 4 nodes), on supports
+     under its end columns (span 2L = 79 spacings), pressed down at mid-span at 0.1 m/s. The
+     mid-plane interface is cut from the left end over 32 columns (a0 = 31.5 spacings from the
+     support, a0 / L = 0.80: growth under a displacement-controlled load is stable above about
+     0.7, and the crack has 7 spacings to go to the load point). The crack faces touch (Short-Range
+     Forces). tests/regression/check_beam_delamination.py compares G = 9 P^2 a^2 / (16 E b^2 h^3),
+     a from the compliance, with G_IIc during growth (README, "Delamination growth"; about 35 min
+     at 1 thread: not in ctest).
+     Why this beam and this strength: a slender beam's mode II cohesive zone is about
+     sqrt(E11 h G_IIc) / S long (h the arm's thickness): 5 mm at the interface's own S = 90 MPa,
+     under 2 spacings, so the tip's column of pairs reaches S only far above the LEFM load (no
+     growth up to 4.3 G_IIc); 15 mm (4 spacings) at S = 30 MPa, which the 7-spacing ligament of
+     this twice-as-long beam holds. (The DCB's mesh-size adjusted N = 6.8 MPa, Cohesive Zone
+     Pairs 10, is Turon's rule for a bulk zone; applied to mode II it gives S = 11.9 MPa and a
+     38 mm zone, longer than the ligament: one Cohesive Zone Pairs value cannot serve both
+     beams.) -->
 <ParameterList name="pdimpact">
   <Parameter name="Title" type="string" value="ENF: mode II delamination growth, [0]24 in 8 sublaminates"/>
   <ParameterList name="Discretization">
@@ -17,6 +24,8 @@
   <ParameterList name="Materials">
     <ParameterList name="IM7_8552">
       <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
+      <!-- The mode II strength lowered so that the cohesive zone is resolved (see above). -->
+      <Parameter name="Interlaminar Shear Strength" type="string" value="30 MPa"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">
@@ -31,22 +40,22 @@
     <ParameterList name="beam">
       <Parameter name="Shape" type="string" value="Laminate"/>
       <Parameter name="Laminate" type="string" value="beam"/>
-      <Parameter name="Length" type="string" value="5.64 in"/>
+      <Parameter name="Length" type="string" value="11.28 in"/>
       <Parameter name="Width" type="string" value="0.564 in"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Node Sets">
     <ParameterList name="insert">
-      <Parameter name="Lower Corner" type="string" value="-3 -1 -0.02 in"/>
-      <Parameter name="Upper Corner" type="string" value="-0.705 1 0.02 in"/>
+      <Parameter name="Lower Corner" type="string" value="-6 -1 -0.02 in"/>
+      <Parameter name="Upper Corner" type="string" value="-1.1 1 0.02 in"/>
     </ParameterList>
     <ParameterList name="left support">
-      <Parameter name="Lower Corner" type="string" value="-3 -1 -1 in"/>
-      <Parameter name="Upper Corner" type="string" value="-2.7 1 -0.07 in"/>
+      <Parameter name="Lower Corner" type="string" value="-6 -1 -1 in"/>
+      <Parameter name="Upper Corner" type="string" value="-5.5 1 -0.07 in"/>
     </ParameterList>
     <ParameterList name="right support">
-      <Parameter name="Lower Corner" type="string" value="2.7 -1 -1 in"/>
-      <Parameter name="Upper Corner" type="string" value="3 1 -0.07 in"/>
+      <Parameter name="Lower Corner" type="string" value="5.5 -1 -1 in"/>
+      <Parameter name="Upper Corner" type="string" value="6 1 -0.07 in"/>
     </ParameterList>
     <ParameterList name="nose">
       <Parameter name="Lower Corner" type="string" value="-0.1 -1 0.07 in"/>
@@ -77,7 +86,7 @@
     </ParameterList>
   </ParameterList>
   <ParameterList name="Solver">
-    <Parameter name="End Time" type="string" value="25 ms"/>
+    <Parameter name="End Time" type="string" value="115 ms"/>
   </ParameterList>
   <!-- The crack faces in contact (in the cracked part the upper arm rests on the lower one):
        without it the arms pass through each other, the lower arm alone carries the left
