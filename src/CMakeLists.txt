@@ -5,6 +5,7 @@ add_library(pdimpact_core
   input/deck.cpp
   input/xml_check.cpp
   input/deck_fingerprint.cpp
+  input/deck_report.cpp
   geometry/hat_profile.cpp
   geometry/region.cpp
   geometry/node_set.cpp

@@ -18,6 +18,7 @@
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/input/deck.hpp"
+#include "pdimpact/input/deck_report.hpp"
 #include "pdimpact/parallel/comm.hpp"
 
 namespace {
@@ -25,7 +26,8 @@ namespace {
 const char* kUsage =
     "usage: pdimpact <command> [deck.xml] [--output DIR]\n"
     "  run   deck.xml   run the simulation the deck describes\n"
-    "  check deck.xml   validate the deck; print it fully defaulted and the derived values\n"
+    "  check deck.xml   validate the deck; print the derived values and every parameter\n"
+    "                   (defaults marked *)\n"
     "  v50   deck.xml   shots that bracket the ballistic limit (deck's Ballistic Limit list)\n"
     "  help             print the reference of every deck parameter (Markdown)\n"
     "  --version        print the version and the git commit it was built from\n"
@@ -35,6 +37,7 @@ const char* kUsage =
     "  --resume         v50: take the shots an interrupted series left in the output\n"
     "                   directory's shots.csv instead of running them again\n"
     "  --groups K       v50 under MPI: K groups of ranks run the ensemble's shots at once\n"
+    "  --xml            check: print the fully defaulted deck as Teuchos XML instead\n"
     "  --set P=V        set the deck parameter at path P to V, e.g.\n"
     "                   --set \"Impactor/Velocity=0 0 -350 ft/s\" (repeatable; checked like\n"
     "                   the deck)\n"
@@ -84,7 +87,7 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 
 int run_command(const std::string& command, const std::string& deck_file,
                 const std::string& output_directory, const std::string& restart, bool resume,
-                int groups, const Overrides& overrides) {
+                int groups, const Overrides& overrides, bool xml) {
   std::ostream quiet(nullptr);  // ranks other than 0 print nothing
   std::ostream& out = pdimpact::comm::root() ? std::cout : quiet;
   std::optional<pdimpact::input::Deck> deck;
@@ -115,8 +118,14 @@ int run_command(const std::string& command, const std::string& deck_file,
     return code;
   }
   if (command == "check") {
-    out << "Deck " << deck_file << " is valid. Fully defaulted deck:\n" << deck->to_xml() << "\n";
+    if (xml) {
+      out << deck->to_xml();
+      return 0;
+    }
+    out << "Deck " << deck_file << " is valid.\n\n";
     simulation->print_check(out);
+    out << "\nParameters as run (* a default: not set by the deck; --xml for the XML):\n"
+        << pdimpact::input::deck_report(deck->list());
     return 0;
   }
   simulation->run(out);
@@ -149,7 +158,7 @@ int main(int argc, char* argv[]) {
     return 2;
   }
   std::string output_directory, restart;
-  bool resume = false;
+  bool resume = false, xml = false;
   int groups = 1;
   Overrides overrides;
   for (int a = 3; a < argc; ++a) {
@@ -174,6 +183,8 @@ int main(int argc, char* argv[]) {
         return 2;
       }
       overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
+    } else if (!std::strcmp(argv[a], "--xml") && command == "check") {
+      xml = true;
     } else if (!std::strcmp(argv[a], "--resume") && command == "v50") {
       resume = true;
     } else if (!std::strcmp(argv[a], "--groups") && command == "v50") {
@@ -214,7 +225,7 @@ int main(int argc, char* argv[]) {
   // Past set-up, an error may strike one rank while the others wait for it in a collective
   // call: it ends them all (MPI_Abort) after printing.
   try {
-    return run_command(command, argv[2], output_directory, restart, resume, groups, overrides);
+    return run_command(command, argv[2], output_directory, restart, resume, groups, overrides, xml);
   } catch (const std::exception& e) {
     const auto [code, message] = describe(e);
     std::cerr << message;

@@ -120,6 +120,9 @@ add_test(NAME cli_threads_1_vs_2_laminate
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_laminate)
 add_test(NAME cli_default_deck_checks
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
+add_test(NAME cli_check_report
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_check_report.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/pmb_tension.xml)
 add_test(NAME cli_paper_layups_check
   COMMAND $<TARGET_FILE:pdimpact> check ${PROJECT_SOURCE_DIR}/xml/laminates/paper_layups.xml)
 set_tests_properties(cli_paper_layups_check PROPERTIES

@@ -54,6 +54,10 @@ void write_default(Teuchos::ParameterList& list, const Parameter& p) {
     default:
       list.set(p.name, p.default_value, p.doc);
   }
+  // Marked as a default, for `pdimpact check` (set() itself records every value as given).
+  Teuchos::ParameterEntry& e = list.getEntry(p.name);
+  e.setAnyValue(e.getAny(), true);
+  e.setDocString(p.doc);
 }
 
 /// Empty when the value is acceptable, else what is wrong.
