@@ -55,7 +55,7 @@ fi
 touch "$out/checkpoint.h5"
 expect 2 "is the directory of the checkpoint" "$exe" run "$deck" --restart "$out/checkpoint.h5" --output "$out/"
 # Overrides from the command line: applied, and checked like the deck's own values.
-expect 0 'value="0 0 -10 m/s"' "$exe" check "$deck" --set "Impactor/Velocity=0 0 -10 m/s"
+expect 0 'value="0 0 -10 m/s"' "$exe" check "$deck" --xml --set "Impactor/Velocity=0 0 -10 m/s"
 expect 1 "Impactor/Velocty: unknown parameter; did you mean 'Velocity'?" \
   "$exe" check "$deck" --set "Impactor/Velocty=0 0 -10 m/s"
 expect 1 "Output/Snapshots (from --set): int value 'ten' is not a whole number" \
