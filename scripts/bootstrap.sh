@@ -26,6 +26,7 @@ debian_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-h5py python3-matplotlib
   clang-format
+  paraview python3-paraview xvfb xauth  # for users, and the test that ParaView reads our output
 )
 
 install_debian_packages() {

@@ -49,6 +49,10 @@ add_test(NAME cli_fuzz_check
 add_test(NAME cli_output_reads_back
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_output.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/output_check 4)
+add_test(NAME cli_paraview_reads_output
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_paraview.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/paraview_check 4)
+set_tests_properties(cli_paraview_reads_output PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_threads_1_vs_2
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)

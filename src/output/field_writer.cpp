@@ -22,6 +22,10 @@ FieldWriter::FieldWriter(std::string directory, int node_count,
   comm::max(0);  // the directory exists before any rank opens a file in it
   const std::vector<int> material_ids(material.begin(), material.end()),
       region_ids(region.begin(), region.end());
+  // Each node a vertex cell (the Polyvertex topology's connectivity: the Xdmf3 readers draw
+  // nothing without it).
+  std::vector<int> vertices(rows_);
+  for (std::int64_t k = 0; k < rows_; ++k) vertices[k] = static_cast<int>(first_row_ + k);
   write_atomically_together(directory_ + "/mesh.h5", [&](const std::string& path) {
     H5File file(path, H5File::Mode::Create, true);
     const hsize_t n = node_count_;
@@ -30,6 +34,7 @@ FieldWriter::FieldWriter(std::string directory, int node_count,
     file.dataset_rows("volume", H5T_NATIVE_DOUBLE, volume.data(), n, 1, first_row_, rows_);
     file.dataset_rows("material", H5T_NATIVE_INT, material_ids.data(), n, 1, first_row_, rows_);
     file.dataset_rows("region", H5T_NATIVE_INT, region_ids.data(), n, 1, first_row_, rows_);
+    file.dataset_rows("vertices", H5T_NATIVE_INT, vertices.data(), n, 1, first_row_, rows_);
     file.close();
   });
 }
@@ -67,7 +72,9 @@ void FieldWriter::write_xdmf() const {
     x << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << s.time << "\"/>\n"
       << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-      << "\" NodesPerElement=\"1\"/>\n"
+      << "\" NodesPerElement=\"1\">\n"
+      << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"Int\" Precision=\"4\" "
+      << "Format=\"HDF\">mesh.h5:/vertices</DataItem>\n    </Topology>\n"
       << "    <Geometry GeometryType=\"XYZ\">\n"
       << "     <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
       << "Format=\"HDF\">mesh.h5:/coordinates</DataItem>\n    </Geometry>\n";

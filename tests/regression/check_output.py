@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Must show 8: a shipped deck runs end to end through the CLI, and its output reads back:
 mesh.h5 and every snapshot hold the expected datasets and shapes, fields.xdmf references only
-datasets that exist with the dimensions it states, history.csv and summary.txt are complete, and
+datasets that exist with the dimensions it states and a vertex cell per node (the Polyvertex
+topology's connectivity), history.csv and summary.txt are complete, and
 no partial file is left. Provenance: summary.txt's code_version is `pdimpact --version`'s, and
 deck_as_run.xml is the deck as run (a ParameterList that `pdimpact check` accepts).
 
@@ -14,6 +15,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 import h5py
+import numpy as np
 
 
 def main():
@@ -41,6 +43,15 @@ def main():
 
     grids = ET.parse(os.path.join(out, "fields.xdmf")).getroot().findall(".//Grid[@GridType='Uniform']")
     assert len(grids) == len(snaps)
+    # XDMF: an unstructured topology lists its cells' nodes; Polyvertex, one node each.
+    for g in grids:
+        topology = g.find("Topology")
+        assert topology.attrib["TopologyType"] == "Polyvertex", topology.attrib
+        assert int(topology.attrib["NumberOfElements"]) == n, topology.attrib
+        assert topology.attrib["NodesPerElement"] == "1", topology.attrib
+        path, dataset = topology.find("DataItem").text.strip().split(":")
+        with h5py.File(os.path.join(out, path)) as f:
+            assert np.array_equal(f[dataset][...], np.arange(n)), "vertex cells are not the nodes in order"
     items = 0
     for g in grids:
         for item in g.iter("DataItem"):
