@@ -18,6 +18,7 @@ add_executable(pdimpact_unit_tests
   unit/test_lamina_model.cpp
   unit/test_hat_stringer.cpp
   unit/test_partition.cpp
+  unit/test_crack_faces.cpp
   unit/test_damaged_frames.cpp
   unit/test_transverse_modes.cpp
   unit/test_rate_term.cpp

@@ -451,11 +451,11 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
   model.has_interply =
       std::any_of(family.begin(), family.end(), [](std::uint8_t f) { return f == kInterplyBond; });
-  model.layer = Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
+  model.layer = Kokkos::View<double* [18], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
   model.frame_before =
-      Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_before", n);
+      Kokkos::View<double* [7], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_before", n);
   std::vector<std::int64_t> slot(n + 1, 0);
   for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
   model.interply_slot = to_device(slot, "pdimpact::lamina_interply_slot");
@@ -483,7 +483,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     }
   }
   model.interply_pair = to_device(pair, "pdimpact::lamina_interply_pair");
-  model.interply_reference = PlaneField("pdimpact::lamina_interply_reference", pairs);
+  model.interply_reference = VectorField("pdimpact::lamina_interply_reference", pairs);
   model.interply_toughness = PlaneField("pdimpact::lamina_interply_toughness", pairs);
   {
     auto host = Kokkos::create_mirror_view(model.interply_toughness);

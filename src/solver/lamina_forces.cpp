@@ -61,6 +61,7 @@ struct LaminaView {
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
     double dil = 0, kxx = 0, kxy = 0, kyy = 0;
     double nx0 = 0, nx1 = 0, nx2 = 0, ny0 = 0, ny1 = 0, ny2 = 0;
+    bool intact = true;
     for (std::int64_t b = begin; b < mid; ++b) {
       const std::size_t j = neighbors[b];
       const double a0 = xp[3 * j] - xi0, a1 = xp[3 * j + 1] - xi1, a2 = xp[3 * j + 2] - xi2;
@@ -80,6 +81,7 @@ struct LaminaView {
       ny0 += e0 * p1 * wf;
       ny1 += e1 * p1 * wf;
       ny2 += e2 * p1 * wf;
+      intact &= !broken[b];
     }
     const double mi = m.weighted_volume(i);
     const double theta = mi > 0 ? 2.0 * dil / mi : 0.0;
@@ -91,6 +93,7 @@ struct LaminaView {
     double rec[layer_frame::kSlots];
     layer_frame::node_frame(kxx, kxy, kyy, nx, ny, rec);
     for (int q = 0; q < layer_frame::kSlots; ++q) m.layer(i, q) = rec[q];
+    m.layer(i, layer_frame::kFaces) = intact ? 1.0 : 0.0;
   }
 
   /// The basis P(p) of node i's in-layer bond to j (layer_fit.hpp), and its deformed vector Y.
@@ -218,8 +221,12 @@ struct LaminaView {
       n[d] = before ? m.frame_before(i, 3 + d) : m.layer(i, layer_frame::kN + d);
     }
   }
+  /// Whether node i's frame holds crack faces (layer_frame::kFaces), now or before the breaks.
+  KOKKOS_INLINE_FUNCTION double faces_supported(int i, bool before) const {
+    return before ? m.frame_before(i, 6) : m.layer(i, layer_frame::kFaces);
+  }
   KOKKOS_INLINE_FUNCTION bool frame_changed(int i) const {
-    bool changed = false;
+    bool changed = m.frame_before(i, 6) != m.layer(i, layer_frame::kFaces);
     for (int d = 0; d < 3; ++d) {
       changed |= m.frame_before(i, d) != m.layer(i, layer_frame::kT + d);
       changed |= m.frame_before(i, 3 + d) != m.layer(i, layer_frame::kN + d);
@@ -256,6 +263,128 @@ struct LaminaView {
     tau[0] = 0.5 * ((si[0] + sj[0]) * gamma[0] + (si[1] + sj[1]) * gamma[1]);
     tau[1] = 0.5 * ((si[2] + sj[2]) * gamma[0] + (si[3] + sj[3]) * gamma[1]);
     tau[2] = 0;
+  }
+
+  /// The crack faces of a broken interply pair, bond b = i -> j (yy = y_j - y_i, il = 1 / |xi|)
+  /// in its pair frame p. The faces close where the gap along n' falls below its reference z0:
+  /// closure e = (n' . Y - z0) sign(z0) / |xi| < 0, Y = y_hi - y_lo from the lower global id as
+  /// z0 (set_interply_reference). The energy is the intact pair's in compression, c e^2 |xi| V_i
+  /// V_j / 2 (the same stiffness: the stable step holds), taken along n' and not along Y, so
+  /// that faces which slide past each other still meet, whatever the in-plane spacing dx (a
+  /// node-to-node contact reaches 0.9 of the through-thickness spacing only, and an end-notched
+  /// flexure beam's arms fell through each other at 0.5 mm of slip, README "Delamination
+  /// growth"). It holds while the pair still stands for two faces of its patch of interface,
+  /// and fades out smoothly (cubic steps, so that the force stays the energy's gradient) where
+  /// it does not:
+  ///  - slip s (the tangential offset from the reference) from dx / 2 to dx: its nodes then face
+  ///    other patches, and a frame's error turns into a gap's error s / |xi| times larger;
+  ///    dx^2 = (V_i + V_j) / (2 |z0|), one pair per dx^2 of interface;
+  ///  - the two nodes' frames apart by 30 to 60 degrees (|m| / 2 and |t_i + t_j| / 2 from cos 15
+  ///    to cos 30 degrees): fragments, whose frames say nothing of a face; where a node's layer
+  ///    is torn its normal may even turn over, and n' is then undefined;
+  ///  - closure e from -1/2 to -1: a node pushed past its partner's face by more than half the
+  ///    gap has gone through it (the energy there stays below c |xi| V V / 8).
+  /// And it holds only while both nodes' in-layer bonds are all intact (kFaces): a frame turns
+  /// by degrees when its node loses a bond, and across a closed, slid interface that turn made
+  /// energy (124 J over 90 us of an 800 ft/s shot on the quick panel, a third of the impact
+  /// energy); the frame of all bonds, broken or not, which never jumps, is no face's frame once
+  /// its neighbours scatter (fragments were flung at 1,000 m/s on the quick stringer). So the
+  /// faces' energy is a smooth function of the positions between breaks, and a break at either
+  /// node releases it (pass 4b counts that). Node-to-node short-range forces
+  /// (contact/short_range_forces.hpp) remain for the rest.
+  struct CrackFaces {
+    double closure;           // e where the faces meet (e < 0), else 0
+    double sign;              // sign(z0) for Y along yy: de / d(n' . yy) = sign / |xi|
+    double tangent[2], slip;  // the tangential offset (u, w) from the reference, and s [m]
+    double reach;             // dx / 2 [m]
+  };
+  /// A cubic step from 1 at q <= 0 to 0 at q >= 1, and its derivative.
+  KOKKOS_INLINE_FUNCTION static double fade(double q, double& slope) {
+    slope = q <= 0 || q >= 1 ? 0.0 : -6 * q * (1 - q);
+    return q <= 0 ? 1.0 : (q >= 1 ? 0.0 : 1 - q * q * (3 - 2 * q));
+  }
+  KOKKOS_INLINE_FUNCTION CrackFaces crack_faces(int i, int j, int pair,
+                                                const layer_frame::PairFrame& p, const double yy[3],
+                                                double il) const {
+    CrackFaces c;
+    const double orient = lower(i, j) ? 1.0 : -1.0;  // the reference is stored from the lower node
+    const double z0 = m.interply_reference(pair, 2), gap0 = z0 < 0 ? -z0 : z0;
+    c.sign = z0 < 0 ? -orient : orient;
+    const double e = (c.sign * layer_frame::dot3(p.n, yy) - gap0) * il;
+    c.closure = e < 0 && gap0 > 0 && p.inv_t > 0 ? e : 0.0;  // faces need a gap and a frame
+    c.tangent[0] = layer_frame::dot3(p.u, yy) - orient * m.interply_reference(pair, 0);
+    c.tangent[1] = layer_frame::dot3(p.w, yy) - orient * m.interply_reference(pair, 1);
+    c.slip = sqrt_(c.tangent[0] * c.tangent[0] + c.tangent[1] * c.tangent[1]);
+    c.reach = gap0 > 0 ? 0.5 * sqrt_(0.5 * (volume(i) + volume(j)) / gap0) : 1.0;
+    return c;
+  }
+  /// The fades' product and its derivatives by slip, closure, |m| and |t_i + t_j|.
+  struct Fades {
+    double value, by_slip, by_closure, by_normal, by_tangent;
+  };
+  KOKKOS_INLINE_FUNCTION static Fades fades(const CrackFaces& c, const layer_frame::PairFrame& p) {
+    constexpr double kAligned = 0.96592582628906829, kApart = 0.86602540378443865;  // cos 15, 30
+    double ds, de, dn, dt;
+    const double fs = fade(c.slip / c.reach - 1, ds), fe = fade(-2 * c.closure - 1, de);
+    const double fn = fade((kAligned - 0.5 / p.inv_m) / (kAligned - kApart), dn);
+    const double ft = fade((kAligned - 0.5 / p.inv_t) / (kAligned - kApart), dt);
+    Fades f;
+    f.value = fs * fe * fn * ft;
+    f.by_slip = ds / c.reach * fe * fn * ft;
+    f.by_closure = -2 * de * fs * fn * ft;
+    f.by_normal = -0.5 * dn / (kAligned - kApart) * fs * fe * ft;
+    f.by_tangent = -0.5 * dt / (kAligned - kApart) * fs * fe * fn;
+    return f;
+  }
+  /// The crack faces' energy of broken pair b = i -> j [J], with the frames before this step's
+  /// breaks where `before`.
+  KOKKOS_INLINE_FUNCTION double crack_face_energy(int i, int j, std::int64_t b, int pair,
+                                                  const double yy[3], bool before = false) const {
+    if (!(faces_supported(i, before) > 0 && faces_supported(j, before) > 0)) return 0;
+    const double il = m.bonds.inv_length(b);
+    const layer_frame::PairFrame p = pair_frame(i, j, before);
+    const CrackFaces c = crack_faces(i, j, pair, p, yy, il);
+    if (!(c.closure < 0)) return 0;
+    return 0.5 * m.micromodulus(b) * c.closure * c.closure * fades(c, p).value * volume(i) *
+           volume(j) / il;
+  }
+  /// Pass 2a for a broken pair lo -> hi: the crack faces' force per V_lo V_hi and frame
+  /// derivatives into pair_result, as pair() stores an intact pair's. E = k e^2 Phi / 2, k = c
+  /// |xi| V V, Phi the fades' product: dE/de = k (e Phi + e^2 Phi_e / 2) along sign n' / |xi|
+  /// (for Y) and sign Y / |xi| (for n'); dE/ds = k e^2 Phi_s / 2 along (t_u u + t_w w) / s (for
+  /// Y) and t_u Y / s, t_w Y / s (for u, w); dE/d|m| along n' (for n_lo + n_hi) and -(nsum . u)
+  /// nsum / |m| (for u); dE/d|t_lo + t_hi| along u (for t_lo + t_hi).
+  KOKKOS_INLINE_FUNCTION void crack_face_forces(int lo, int hi, std::int64_t b, int pair) const {
+    double* out = &m.pair_result(pair, 0);
+    for (int k = 0; k < 9; ++k) out[k] = 0;
+    out[kPairDamage] = 1;
+    if (!(faces_supported(lo, false) > 0 && faces_supported(hi, false) > 0)) return;
+    double yy[3];
+    for (int d = 0; d < 3; ++d) yy[d] = y(hi, d) - y(lo, d);
+    const double il = m.bonds.inv_length(b);
+    const layer_frame::PairFrame p = pair_frame(lo, hi);
+    const CrackFaces c = crack_faces(lo, hi, pair, p, yy, il);
+    if (!(c.closure < 0)) return;
+    const Fades f = fades(c, p);
+    if (!(f.value > 0)) return;  // (the fades' slopes vanish with them)
+    const double k = m.micromodulus(b) / il, e = c.closure, half = 0.5 * e * e;  // k per V V
+    const double vv = volume(lo) * volume(hi);
+    const double normal = k * (e * f.value + half * f.by_closure) * c.sign * il;  // dE/d(n'.Y)
+    const double sliding = c.slip > 0 ? k * half * f.by_slip / c.slip : 0.0;
+    const double by_m = k * half * f.by_normal, by_t = k * half * f.by_tangent;
+    const double along = layer_frame::dot3(p.nsum, p.u);
+    double gu[3], gw[3], gn[3];
+    for (int d = 0; d < 3; ++d) {
+      out[d] = normal * p.n[d] + sliding * (c.tangent[0] * p.u[d] + c.tangent[1] * p.w[d]);
+      gn[d] = vv * normal * yy[d];
+      gu[d] = vv * (sliding * c.tangent[0] * yy[d] - by_m * along * p.nsum[d] * p.inv_m);
+      gw[d] = vv * sliding * c.tangent[1] * yy[d];
+    }
+    layer_frame::pair_frame_adjoint(p, gu, gw, gn, out + 3, out + 6);
+    for (int d = 0; d < 3; ++d) {
+      out[3 + d] += vv * by_t * p.u[d];
+      out[6 + d] += vv * by_m * p.n[d];
+    }
   }
 
   /// The micro-potential per unit length of an in-layer bond at strain eps (matrix bonds soften
@@ -302,11 +431,15 @@ struct LaminaView {
     double dissipated = 0;
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
       const int j = m.bonds.neighbors(b);
-      if (m.bonds.broken(b)) continue;
       const bool from_i = lower(i, j);
       if (!from_i && j < m.owned) continue;  // j computes it
+      const int lo = from_i ? i : j, hi = from_i ? j : i;
+      if (m.bonds.broken(b)) {
+        crack_face_forces(lo, hi, b, pair_of(i, b));
+        continue;
+      }
       const double share = j < m.owned ? 1.0 : 0.5;
-      dissipated += share * (from_i ? pair(i, j, b, pair_of(i, b)) : pair(j, i, b, pair_of(i, b)));
+      dissipated += share * pair(lo, hi, b, pair_of(i, b));
     }
     if (dissipated != 0) m.breakage_energy(i) += dissipated;
   }
@@ -316,7 +449,8 @@ struct LaminaView {
   /// (material/interply_cohesive.hpp; opening and shear by 1 - d). Stores the pair's force per
   /// V_lo V_hi, g (force density on lo: g V_hi; on hi: -g V_lo), dE/d(t_lo + t_hi),
   /// dE/d(n_lo + n_hi) (at fixed d the shear energy E_p = (1 - d) gamma . S gamma |xi| V_lo V_hi
-  /// / 2 has dE/dR = V_lo V_hi Y (x) tau, tau softened, the same from both ends) and d.
+  /// / 2 has dE/dR = V_lo V_hi Y (x) tau, tau softened, the same from both ends) and d; a pair
+  /// that breaks stores its crack faces' (crack_face_forces).
   /// Returns what the damage's growth released over the step [J] (dissipation()).
   KOKKOS_INLINE_FUNCTION double pair(int lo, int hi, std::int64_t b, int pair) const {
     double yy[3];
@@ -343,17 +477,14 @@ struct LaminaView {
         m.interply_toughness(pair, 1),
         0.5 * (m.mixed_mode_exponent(lo) + m.mixed_mode_exponent(hi)));
     const double keep = d >= 1 ? 0.0 : 1 - d;
-    // Only damage growth releases energy; the others skip the previous step's kinematics.
-    const double released = d != before
-                                ? dissipation(lo, hi, pair, p, il, c * bond_volumes, bond_volumes,
-                                              eps, gamma, tau, 1 - before, keep)
-                                : 0.0;
     if (d >= 1) {
       m.bonds.broken(b) = 1;
       m.pair_broken(pair) = 1;
-      out[kPairDamage] = 1;
-      return released;
+      crack_face_forces(lo, hi, b, pair);
+      return dissipation(lo, hi, b, pair, p, 1 - before, 0.0, out);
     }
+    // Only damage growth releases energy; the others skip the previous step's kinematics.
+    const double released = d != before ? dissipation(lo, hi, b, pair, p, 1 - before, keep) : 0.0;
     out[kPairDamage] = d;
     // Opening and shear soften; compression does not.
     const double axial = c * eps * (eps > 0 ? keep : 1.0), scale = axial * inv_r;
@@ -365,57 +496,70 @@ struct LaminaView {
       gu[d] = vi * vj * tau[0] * yy[d];
       gw[d] = vi * vj * tau[1] * yy[d];
     }
-    layer_frame::pair_frame_adjoint(p, gu, gw, out + 3, out + 6);
+    const double gn[3] = {0, 0, 0};
+    layer_frame::pair_frame_adjoint(p, gu, gw, gn, out + 3, out + 6);
     return released;
   }
 
-  /// What a pair's damage growth released over this step as velocity Verlet counts it: the work
-  /// of its force (trapezoidal, from the previous step's positions with the damage then, keep0
-  /// = 1 - d_before, to this step's with keep; keep = 0 where it breaks, compression included)
-  /// less the change of its energy E = (c eps^2 (keep on opening) + keep gamma . tau) |xi| V V / 2.
-  /// (At a fixed damage it would be 0 for a linear pair: pair() calls it only where d grew.)
-  /// Without the previous positions (or at the first step) it is (d - d_before) times the
-  /// undamaged energy. The previous shear
-  /// is measured in this step's pair frame. cv = c |xi| V V / 2, bv = |xi| V V / 2.
-  KOKKOS_INLINE_FUNCTION double dissipation(int lo, int hi, int pair,
-                                            const layer_frame::PairFrame& p, double il, double cv,
-                                            double bv, double eps, const double gamma[3],
-                                            const double tau[3], double keep0, double keep) const {
-    double eps0 = eps, gamma0[3] = {gamma[0], gamma[1], 0}, tau0[3] = {tau[0], tau[1], 0};
-    if (previous.extent(0) > 0) {
-      double yp[3];
-      for (int d = 0; d < 3; ++d) yp[d] = previous(hi, d) - previous(lo, d);
-      eps0 = sqrt_(yp[0] * yp[0] + yp[1] * yp[1] + yp[2] * yp[2]) * il - 1.0;
-      interply_shear(lo, hi, pair, p, yp, il, gamma0, tau0);
+  /// An intact pair lo -> hi's energy [J] at Y = yy in the pair frame p, its opening and shear
+  /// kept by `keep` (compression is not), and into g its force per V_lo V_hi, dE/dY / (V V).
+  KOKKOS_INLINE_FUNCTION double intact_state(int lo, int hi, std::int64_t b, int pair,
+                                             const layer_frame::PairFrame& p, const double yy[3],
+                                             double keep, double g[3]) const {
+    const double r = sqrt_(yy[0] * yy[0] + yy[1] * yy[1] + yy[2] * yy[2]);
+    for (int d = 0; d < 3; ++d) g[d] = 0;
+    if (!(r > 0)) return 0;
+    const double il = m.bonds.inv_length(b), eps = r * il - 1.0, c = m.micromodulus(b);
+    double gamma[3], tau[3];
+    interply_shear(lo, hi, pair, p, yy, il, gamma, tau);
+    const double normal = eps > 0 ? keep : 1.0;
+    for (int d = 0; d < 3; ++d) {
+      g[d] = keep * (p.u[d] * tau[0] + p.w[d] * tau[1]) + c * normal * eps * yy[d] / r;
     }
-    const double closed = keep > 0 ? 1.0 : 0.0;  // a broken pair holds no compression either
-    const double k_n0 = eps0 > 0 ? keep0 : 1.0, k_n = eps > 0 ? keep : closed;
-    const double energy0 =
-        cv * eps0 * eps0 * k_n0 + keep0 * (gamma0[0] * tau0[0] + gamma0[1] * tau0[1]) * bv;
-    const double energy =
-        cv * eps * eps * k_n + keep * (gamma[0] * tau[0] + gamma[1] * tau[1]) * bv;
-    // Generalised forces dE/d eps = 2 cv k eps and dE/d gamma = 2 bv k tau, averaged.
-    const double work = cv * (k_n0 * eps0 + k_n * eps) * (eps - eps0) +
-                        bv * ((keep0 * tau0[0] + keep * tau[0]) * (gamma[0] - gamma0[0]) +
-                              (keep0 * tau0[1] + keep * tau[1]) * (gamma[1] - gamma0[1]));
-    return work - (energy - energy0);
+    return 0.5 * (c * normal * eps * eps + keep * (gamma[0] * tau[0] + gamma[1] * tau[1])) *
+           volume(lo) * volume(hi) / il;
   }
 
-  /// Pass 2b for node i: sums its pairs' forces into `force` and their frame derivatives into
-  /// the node's frame stress Q / V (the adjoints carry them to dE/dF); copies each pair's damage
-  /// to its bond copy and marks the copies of the bonds its neighbours broke in pass 2a.
+  /// What a pair's damage growth released over this step as velocity Verlet counts it: the work
+  /// of its force, (g0 + g1) . (Y - Y0) V V / 2 (trapezoidal, as velocity Verlet's kinetic
+  /// energy changes), from the previous step's positions with the damage then (keep0 = 1 -
+  /// d_before) to this step's with keep, less the change of its energy E1 - E0. A pair that
+  /// breaks (faces: its crack faces' force per V V) ends with its crack faces' energy and force.
+  /// (At a fixed damage it would vanish to the step's order: pair() calls it only where d
+  /// grew.) Without the previous positions (or at the first step) Y0 = Y. Both states are
+  /// measured in this step's pair frame p; the frame's own forces are left out.
+  KOKKOS_INLINE_FUNCTION double dissipation(int lo, int hi, std::int64_t b, int pair,
+                                            const layer_frame::PairFrame& p, double keep0,
+                                            double keep, const double* faces = nullptr) const {
+    double yy[3], y0[3], g0[3], g1[3];
+    for (int d = 0; d < 3; ++d) yy[d] = y0[d] = y(hi, d) - y(lo, d);
+    if (previous.extent(0) > 0) {
+      for (int d = 0; d < 3; ++d) y0[d] = previous(hi, d) - previous(lo, d);
+    }
+    const double energy0 = intact_state(lo, hi, b, pair, p, y0, keep0, g0);
+    double energy;
+    if (faces) {
+      energy = crack_face_energy(lo, hi, b, pair, yy);
+      for (int d = 0; d < 3; ++d) g1[d] = faces[d];
+    } else {
+      energy = intact_state(lo, hi, b, pair, p, yy, keep, g1);
+    }
+    double work = 0;
+    for (int d = 0; d < 3; ++d) work += (g0[d] + g1[d]) * (yy[d] - y0[d]);
+    return 0.5 * work * volume(lo) * volume(hi) - (energy - energy0);
+  }
+
+  /// Pass 2b for node i: sums its pairs' forces (broken pairs': their crack faces') into
+  /// `force` and their frame derivatives into the node's frame stress Q / V (the adjoints carry
+  /// them to dE/dF); copies each pair's damage to its bond copy and marks the copies of the
+  /// bonds its neighbours broke in pass 2a.
   KOKKOS_INLINE_FUNCTION void interply_forces(int i, const VectorField& force) const {
     double f[3] = {0, 0, 0}, gt[3] = {0, 0, 0}, gn[3] = {0, 0, 0};
     const double vi = volume(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
       const int pair = pair_of(i, b);
-      if (m.pair_broken(pair)) {
-        m.bonds.broken(b) = 1;
-        m.interply_damage(b) = 1;
-        continue;
-      }
-      m.interply_damage(b) = m.pair_result(pair, kPairDamage);
+      if (m.pair_broken(pair)) m.bonds.broken(b) = 1;
+      m.interply_damage(b) = m.bonds.broken(b) ? 1.0 : m.pair_result(pair, kPairDamage);
       const int j = m.bonds.neighbors(b);
       const double scale = lower(i, j) ? volume(j) : -volume(j);  // g V_j on the lower node
       for (int d = 0; d < 3; ++d) {
@@ -556,48 +700,67 @@ struct LaminaView {
     }
   }
 
-  /// Pass 4b for node i: half the drop of the shear energy of each of its intact pairs whose
-  /// frame pass 4a turned at either end (the other end counts the other half), into its
-  /// breakage energy. Each half is its end's share of energy_density's pair energy.
+  /// An intact pair b = i -> j's shear energy (1 - d) gamma . S gamma |xi| V_i V_j / 2 in the
+  /// pair frame p [J].
+  KOKKOS_INLINE_FUNCTION double shear_energy(int i, int j, std::int64_t b, int pair,
+                                             const layer_frame::PairFrame& p,
+                                             const double yy[3]) const {
+    const double il = m.bonds.inv_length(b);
+    double gamma[3], tau[3];
+    interply_shear(i, j, pair, p, yy, il, gamma, tau);
+    return 0.5 * (1 - m.interply_damage(b)) * (gamma[0] * tau[0] + gamma[1] * tau[1]) * volume(i) *
+           volume(j) / il;
+  }
+
+  /// The part of pair b = i -> j's energy that its frames decide [J]: an intact pair's shear, a
+  /// broken pair's crack faces; with the frames before this step's breaks where `before`.
+  KOKKOS_INLINE_FUNCTION double frame_energy(int i, int j, std::int64_t b, int pair,
+                                             const double yy[3], bool before) const {
+    if (m.bonds.broken(b)) return crack_face_energy(i, j, b, pair, yy, before);
+    return shear_energy(i, j, b, pair, pair_frame(i, j, before), yy);
+  }
+
+  /// Pass 4b for node i: half the drop of the frame energy of each of its pairs whose frame
+  /// pass 4a changed at either end (the other end counts the other half), into its breakage
+  /// energy. Each half is its end's share of energy_density's pair energy.
   KOKKOS_INLINE_FUNCTION void refit_pairs(int i) const {
     double released = 0;
     const bool turned = frame_changed(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
       const int j = m.bonds.neighbors(b);
       if (!turned && !frame_changed(j)) continue;
       const Bond s = bond(i, b);
       const int pair = pair_of(i, b);
-      const double il = m.bonds.inv_length(b);
-      double g0[3], t0[3], g1[3], t1[3];
-      interply_shear(i, j, pair, pair_frame(i, j, true), s.yy, il, g0, t0);
-      interply_shear(i, j, pair, pair_frame(i, j), s.yy, il, g1, t1);
-      const double keep = 1 - m.interply_damage(b);
-      released += 0.25 * keep * (g0[0] * t0[0] + g0[1] * t0[1] - g1[0] * t1[0] - g1[1] * t1[1]) *
-                  s.length * volume(i) * volume(j);
+      released += 0.5 * (frame_energy(i, j, b, pair, s.yy, true) -
+                         frame_energy(i, j, b, pair, s.yy, false));
     }
     if (released != 0) m.breakage_energy(i) += released;
   }
 
+  /// Node i's strain energy per unit volume [J/m^3]: half of each bond's (pair's) energy, its
+  /// dilatation's and its control's.
   KOKKOS_INLINE_FUNCTION double energy_density(int i) const {
     double w = 0;
     for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
-      if (m.bonds.broken(b)) continue;
+      const bool in_layer = !interply(b);
+      if (in_layer && m.bonds.broken(b)) continue;
       const Bond s = bond(i, b);
       const int j = s.j;
-      const double length = s.length, eps = s.eps;
-      double wb;
-      if (!interply(b)) {
-        wb = in_layer_potential(b, i, eps);
-      } else {
-        double gamma[3], tau[3];
-        interply_shear(i, j, pair_of(i, b), pair_frame(i, j), s.yy, m.bonds.inv_length(b), gamma,
-                       tau);
-        const double keep = 1 - m.interply_damage(b);  // the cohesive law's softening
-        wb = 0.5 * m.micromodulus(b) * eps * eps * (eps > 0 ? keep : 1.0) +
-             0.5 * keep * (gamma[0] * tau[0] + gamma[1] * tau[1]);
+      if (in_layer) {
+        w += 0.5 * in_layer_potential(b, i, s.eps) * s.length * volume(j);
+        continue;
       }
-      w += 0.5 * wb * length * volume(j);
+      const int pair = pair_of(i, b);
+      double pair_energy;
+      if (m.bonds.broken(b)) {
+        pair_energy = crack_face_energy(i, j, b, pair, s.yy);
+      } else {  // the normal response: opening softens, compression does not
+        const double keep = 1 - m.interply_damage(b);
+        pair_energy = shear_energy(i, j, b, pair, pair_frame(i, j), s.yy) +
+                      0.5 * m.micromodulus(b) * s.eps * s.eps * (s.eps > 0 ? keep : 1.0) *
+                          s.length * volume(i) * volume(j);
+      }
+      w += 0.5 * pair_energy / volume(i);
     }
     return w + 0.5 * m.dilatation(i) * m.theta(i) * m.theta(i) + hourglass_energy(i);
   }
@@ -639,6 +802,7 @@ void account_refit(const LaminaView& v, int count, const Halo& halo) {
             m.frame_before(i, d) = m.layer(i, layer_frame::kT + d);
             m.frame_before(i, 3 + d) = m.layer(i, layer_frame::kN + d);
           }
+          m.frame_before(i, 6) = m.layer(i, layer_frame::kFaces);
         });
   }
   Kokkos::parallel_for(
@@ -738,6 +902,7 @@ void set_interply_reference(LaminaModel& model, const VectorField& x, const Scal
           const int pair = v.pair_of(i, b);
           reference(pair, 0) = layer_frame::dot3(p.u, xi);
           reference(pair, 1) = layer_frame::dot3(p.w, xi);
+          reference(pair, 2) = layer_frame::dot3(p.n, xi);
         }
       });
 }

@@ -66,13 +66,13 @@ struct LaminaModel {
   // Interply pairs, each computed once per rank (by its lower node, or by the owned end where
   // the other is a ghost, always oriented from the lower global id): per node the first slot of
   // its interply bonds (bond b's slot is interply_slot(i) + b - interply_begin(i)), per slot
-  // the pair, and per pair the reference bond vector's tangential (u, w) components in its
-  // pair frame (layer_frame.hpp; from the lower node, so that the reference state has no shear
-  // however the layers curve), its toughness G_Ic A and G_IIc A [J], the pass 2a results
-  // (force per V_i V_j, frame derivatives, damage) and a broken flag.
+  // the pair, and per pair the reference bond vector's (u, w, n') components in its pair frame
+  // (layer_frame.hpp; from the lower node, so that the reference state has no shear however the
+  // layers curve, and n' gives the crack faces' reference gap), its toughness G_Ic A and G_IIc A
+  // [J], the pass 2a results (force per V_i V_j, frame derivatives, damage) and a broken flag.
   OffsetField interply_slot;
   IndexField interply_pair;
-  PlaneField interply_reference;
+  VectorField interply_reference;
   PlaneField interply_toughness;
   Kokkos::View<double* [10], Kokkos::LayoutRight, MemSpace> pair_result;
   FlagField pair_broken;
@@ -88,13 +88,13 @@ struct LaminaModel {
   double breakage_energy_before = 0;
   ScalarField theta;            // scratch: in-layer dilatation
   ScalarField dilatation_term;  // scratch: 2 k theta / m, the dilatation's bond force scale
-  // Scratch: each node's layer frame record (solver/layer_frame.hpp) and frame stress
-  // Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
-  Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace> layer;
+  // Scratch: each node's layer frame record (solver/layer_frame.hpp, with the crack faces'
+  // support) and frame stress Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
+  Kokkos::View<double* [18], Kokkos::LayoutRight, MemSpace> layer;
   Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_stress;
-  // Scratch: each node's t and n before this step's breaks changed the frames (the count of
-  // what the breaks released, lamina_forces.hpp).
-  Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_before;
+  // Scratch: each node's t, n and crack faces' support before this step's breaks changed them
+  // (the count of what the breaks released, lamina_forces.hpp).
+  Kokkos::View<double* [7], Kokkos::LayoutRight, MemSpace> frame_before;
 
   struct LayerReport {
     std::string region;

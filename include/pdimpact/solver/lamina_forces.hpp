@@ -13,7 +13,10 @@
 //      (the same at both ends: equal and opposite forces; objective: it turns with a rigid
 //      rotation), S = (S_i + S_j) / 2 the shear micromoduli along / across each node's fibre;
 //      to first order gamma is the engineering shear strain du_t/dz + du_z/dt, and plate bending
-//      makes none. Also the node's frame stress Q = dE/dF K^-1 of the shear energy;
+//      makes none. A broken pair keeps its crack faces apart: a compression-only penalty on
+//      the gap along the pair frame's normal (crack_face_energy in lamina_forces.cpp), so that
+//      faces that slide past each other still meet, whatever the in-plane spacing. Also the
+//      node's frame stress Q = dE/dF K^-1 of the shear and crack-face energies;
 //   3, per node, in-layer bonds: [c eps + 2 |xi| (k_i theta_i / m_i + k_j theta_j / m_j)] e V_j,
 //      with the matrix micromodulus softened to c / (1 + eps / eps_0) in tension, plus the frame
 //      forces (Q_i / V_i + Q_j / V_j) p w, so that the force is the exact energy gradient;
@@ -37,7 +40,7 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
                            const ScalarField& volume, const VectorField& force, int count,
                            const Halo& halo = Halo(), const VectorField& previous = VectorField());
 /// Fills model.interply_reference: each interply bond's reference vector in its reference pair
-/// frame, u and w components; and model.fit_reference: each in-layer bond's residual of the
+/// frame, u, w and n' components; and model.fit_reference: each in-layer bond's residual of the
 /// zero-energy-mode control in the reference state (layer_fit.hpp; zero on flat layers), for
 /// both copies (called once by build_lamina_model).
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,

@@ -15,8 +15,8 @@
 // material for any damage state. (A fixed fallback frame there would hold the layer normal in
 // space, and a rigid rotation would shear the interfaces.) The weights are constants between
 // breakage events, so the frame forces stay the exact energy gradient; they act on broken
-// bonds too, scaled by the interply shear the frame carries, and end when the node's interply
-// pairs break.
+// bonds too, scaled by the interply shear (and, once pairs break, the crack-face contact) the
+// frame carries.
 //
 // The interply shear energy depends on the frames, so the exact force includes their
 // derivatives: the adjoints below carry dE/du, dE/dw of a pair back to dE/dt and dE/dn of its
@@ -29,9 +29,10 @@ namespace pdimpact::layer_frame {
 /// Per-node record (a row of LaminaModel::layer): t, n, F e_x, F e_y, 1/|F e_x|, 1/|c| and
 /// K^-1 (xx, xy, yy). A node whose F is undefined (its in-layer neighbours, broken or not, are
 /// collinear: a one-node-wide strip) gets t = e_x, n = e_z and zero lengths and K^-1: a constant
-/// frame, whose derivatives vanish.
+/// frame, whose derivatives vanish. The kinematics add kFaces: 1 while none of the node's
+/// in-layer bonds is broken (its frame then holds its crack faces), else 0.
 enum Slot : int { kT = 0, kN = 3, kFx = 6, kFy = 9, kInvFx = 12, kInvC = 13, kKinv = 14 };
-constexpr int kSlots = 17;
+constexpr int kSlots = 17, kFaces = 17, kRecord = 18;
 
 /// Relative weight of a broken bond in its node's frame. Small, so that intact bonds decide the
 /// frame wherever they span the plane (a fragment's pull tilts it by ~1e-6 rad at most); not
@@ -120,10 +121,12 @@ KOKKOS_INLINE_FUNCTION PairFrame pair_frame(const double ti[3], const double ni[
   return p;
 }
 
-/// From dE/du and dE/dw of a pair (dE/dn' = 0: the shear stress has no normal component) to
-/// dE/d(t_i + t_j) and dE/d(n_i + n_j).
+/// From dE/du, dE/dw and dE/dn' of a pair to dE/d(t_i + t_j) and dE/d(n_i + n_j). (An intact
+/// pair's shear has dE/dn' = 0: the shear stress has no normal component; a broken pair's
+/// crack-face contact acts along n'.)
 KOKKOS_INLINE_FUNCTION void pair_frame_adjoint(const PairFrame& p, const double gu[3],
-                                               const double gw[3], double gt[3], double gn[3]) {
+                                               const double gw[3], const double gnp[3],
+                                               double gt[3], double gn[3]) {
   if (p.inv_t == 0) {
     for (int d = 0; d < 3; ++d) gt[d] = gn[d] = 0;
     return;
@@ -133,6 +136,7 @@ KOKKOS_INLINE_FUNCTION void pair_frame_adjoint(const PairFrame& p, const double 
   cross3(gw, p.n, t);
   for (int d = 0; d < 3; ++d) g_u[d] = gu[d] + t[d];
   cross3(p.u, gw, g_n);
+  for (int d = 0; d < 3; ++d) g_n[d] += gnp[d];
   // n' = m / |m|, m = nsum - (nsum . u) u
   double g_m[3];
   reject3(g_n, p.n, p.inv_m, g_m);
