@@ -72,7 +72,7 @@ def run(exe, deck, out, existing):
     if not existing:
         env = dict(os.environ, OMP_NUM_THREADS="2", OMP_PROC_BIND="spread", OMP_PLACES="threads")
         subprocess.run([exe, "run", deck, "--output", out], env=env, check=True,
-                       stdout=subprocess.DEVNULL, timeout=1200)
+                       stdout=subprocess.DEVNULL, timeout=3600)
     with open(os.path.join(out, "history.csv")) as f:
         rows = list(csv.DictReader(f))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}

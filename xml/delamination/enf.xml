@@ -1,16 +1,21 @@
 <!-- End-notched flexure (mode II delamination growth) at the paper's grid: the [0]24 beam of
-     dcb.xml (8 node layers, h = 0.0864 in per arm), 11.28 in long (80 x 4 nodes), on supports
-     under its end columns (span 2L = 79 spacings), pressed down at mid-span at 0.1 m/s. The
-     mid-plane interface is cut from the left end over 32 columns (a0 = 31.5 spacings from the
-     support, a0 / L = 0.80: growth under a displacement-controlled load is stable above about
-     0.7, and the crack has 7 spacings to go to the load point). The crack faces touch (Short-Range
-     Forces). tests/regression/check_beam_delamination.py compares G = 9 P^2 a^2 / (16 E b^2 h^3),
-     a from the compliance, with G_IIc during growth (README, "Delamination growth"; about 35 min
-     at 1 thread: not in ctest).
+     dcb.xml (8 node layers, h = 0.0864 in per arm), 11.421 in long (81 x 4 nodes), on supports
+     under its end columns (span 2L = 80 spacings), pressed down at mid-span, on its middle
+     column alone, at 0.1 m/s. The mid-plane interface is cut from the left end over 33 columns
+     (a0 = 32.5 spacings from the support, a0 / L = 0.81: growth under a displacement-controlled
+     load is stable above about 0.7, and the crack has 7.5 spacings to go to the load point).
+     The crack faces touch (the broken pairs' crack-face contact; Short-Range Forces for the
+     rest). tests/regression/check_beam_delamination.py compares G = 9 P^2 a^2 / (16 E b^2 h^3),
+     a from the compliance, with G_IIc during growth (README, "Delamination growth"; about 30
+     min at 1 thread: not in ctest).
+     Why one loaded column: the ENF is not symmetric, and its beam turns at the load point; a
+     nose on two columns 0.141 in apart held at one height clamps that turn (on the 80-column
+     beam the supports then carried 35 % and 65 % of the load instead of half each, and the beam
+     was 0.887 times as compliant as beam theory).
      Why this beam and this strength: a slender beam's mode II cohesive zone is about
      sqrt(E11 h G_IIc) / S long (h the arm's thickness): 5 mm at the interface's own S = 90 MPa,
      under 2 spacings, so the tip's column of pairs reaches S only far above the LEFM load (no
-     growth up to 4.3 G_IIc); 15 mm (4 spacings) at S = 30 MPa, which the 7-spacing ligament of
+     growth up to 4.3 G_IIc); 15 mm (4 spacings) at S = 30 MPa, which the 7.5-spacing ligament of
      this twice-as-long beam holds. (The DCB's mesh-size adjusted N = 6.8 MPa, Cohesive Zone
      Pairs 10, is Turon's rule for a bulk zone; applied to mode II it gives S = 11.9 MPa and a
      38 mm zone, longer than the ligament: one Cohesive Zone Pairs value cannot serve both
@@ -40,7 +45,7 @@
     <ParameterList name="beam">
       <Parameter name="Shape" type="string" value="Laminate"/>
       <Parameter name="Laminate" type="string" value="beam"/>
-      <Parameter name="Length" type="string" value="11.28 in"/>
+      <Parameter name="Length" type="string" value="11.421 in"/>
       <Parameter name="Width" type="string" value="0.564 in"/>
     </ParameterList>
   </ParameterList>
@@ -58,8 +63,8 @@
       <Parameter name="Upper Corner" type="string" value="6 1 -0.07 in"/>
     </ParameterList>
     <ParameterList name="nose">
-      <Parameter name="Lower Corner" type="string" value="-0.1 -1 0.07 in"/>
-      <Parameter name="Upper Corner" type="string" value="0.1 1 1 in"/>
+      <Parameter name="Lower Corner" type="string" value="-0.05 -1 0.07 in"/>
+      <Parameter name="Upper Corner" type="string" value="0.05 1 1 in"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Boundary Conditions">
@@ -88,9 +93,8 @@
   <ParameterList name="Solver">
     <Parameter name="End Time" type="string" value="115 ms"/>
   </ParameterList>
-  <!-- The crack faces in contact (in the cracked part the upper arm rests on the lower one):
-       without it the arms pass through each other, the lower arm alone carries the left
-       support's reaction and the beam is 1.35 times as compliant as beam theory (1.01 with). -->
+  <!-- Node-to-node contact besides the crack faces' own (the insert's broken pairs keep their
+       faces apart along the layers' normal, lamina_forces.cpp): fragments, if any. -->
   <ParameterList name="Short-Range Forces"/>
   <ParameterList name="Output">
     <Parameter name="Snapshots" type="int" value="4"/>
