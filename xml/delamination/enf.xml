@@ -15,8 +15,9 @@
      Why this beam and this strength: a slender beam's mode II cohesive zone is about
      sqrt(E11 h G_IIc) / S long (h the arm's thickness): 5 mm at the interface's own S = 90 MPa,
      under 2 spacings, so the tip's column of pairs reaches S only far above the LEFM load (no
-     growth up to 4.3 G_IIc); 15 mm (4 spacings) at S = 30 MPa, which the 7.5-spacing ligament of
-     this twice-as-long beam holds. (The DCB's mesh-size adjusted N = 6.8 MPa, Cohesive Zone
+     growth up to 4.3 G_IIc); 11 mm (3 spacings) at S = 40 MPa, resolved and still short of the
+     7.5-spacing ligament (S = 30 MPa, a 4-spacing zone, grew at 0.91 G_IIc, initiated at 0.84:
+     the zone then reaches the load point). (The DCB's mesh-size adjusted N = 6.8 MPa, Cohesive Zone
      Pairs 10, is Turon's rule for a bulk zone; applied to mode II it gives S = 11.9 MPa and a
      38 mm zone, longer than the ligament: one Cohesive Zone Pairs value cannot serve both
      beams.) -->
@@ -30,7 +31,7 @@
     <ParameterList name="IM7_8552">
       <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
       <!-- The mode II strength lowered so that the cohesive zone is resolved (see above). -->
-      <Parameter name="Interlaminar Shear Strength" type="string" value="30 MPa"/>
+      <Parameter name="Interlaminar Shear Strength" type="string" value="40 MPa"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">
