@@ -34,11 +34,11 @@ growth at 1.07 G_Ic. Before the layers' zero-energy modes were controlled
 and the cracked beam was 2.2 times as compliant as beam theory; now 1.67 (Williams' root-rotation
 correction for this laminate gives about 1.5).
 
-enf.xml (not in ctest, about 30 min at 1 thread): a beam 80 columns long whose 7-spacing ligament
-holds the mode II zone at S = 30 MPa, sqrt(E11 h G_IIc) / S = 15 mm. Its growth is not an ENF's:
-the crack faces' node contact lets the upper arm fall through the lower one once they have slid
-by about 0.5 mm, before growth (README "Delamination growth"); the check's pass there means
-nothing.
+enf.xml (not in ctest, about 20 min at 1 thread): a beam 81 columns long, pressed on its middle
+column, whose 7.5-spacing ligament holds the mode II zone at S = 40 MPa, sqrt(E11 h G_IIc) / S =
+11 mm: initiation at 1.007 G_IIc, growth at 0.961 (0.953-0.971). (At S = 30 MPa, a zone reaching
+the load point, 0.908; with a nose on two columns, which clamps the beam's turn at the load
+point, 1.19; before the broken pairs' crack-face contact the arms fell through each other.)
 
 usage: check_beam_delamination.py <pdimpact> <deck> <output directory> <dcb|enf> <G_c in-lbf/in^2>
        [--peak-only]   (print the peak loads only, raw and of the running mean, and the load at
