@@ -32,7 +32,7 @@ namespace pdimpact::layer_frame {
 /// frame, whose derivatives vanish. The kinematics add kFaces: 1 while none of the node's
 /// in-layer bonds is broken (its frame then holds its crack faces), else 0.
 enum Slot : int { kT = 0, kN = 3, kFx = 6, kFy = 9, kInvFx = 12, kInvC = 13, kKinv = 14 };
-constexpr int kSlots = 17, kFaces = 17, kRecord = 18;
+constexpr int kSlots = 17, kFaces = 17;  // LaminaModel::layer holds kSlots + 1
 
 /// Relative weight of a broken bond in its node's frame. Small, so that intact bonds decide the
 /// frame wherever they span the plane (a fragment's pull tilts it by ~1e-6 rad at most); not
