@@ -14,6 +14,7 @@ add_executable(pdimpact_unit_tests
   unit/test_laminate.cpp
   unit/test_lamina_calibration.cpp
   unit/test_impactor.cpp
+  unit/test_impactor_surface.cpp
   unit/test_short_range.cpp
   unit/test_lamina_model.cpp
   unit/test_hat_stringer.cpp
@@ -53,7 +54,12 @@ add_test(NAME cli_output_reads_back
 add_test(NAME cli_paraview_reads_output
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_paraview.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/paraview_check 4)
-set_tests_properties(cli_paraview_reads_output PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli_paraview_reads_impact_output
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_paraview.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/paraview_impact_check auto)
+set_tests_properties(cli_paraview_reads_output cli_paraview_reads_impact_output
+                     PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_threads_1_vs_2
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)

@@ -88,8 +88,16 @@ input::SchemaPtr output_schema() {
   using namespace input;
   auto s = std::make_shared<Schema>("What is written, where and how often.");
   s->text("Directory", "Output directory; empty: '<deck name>_output' in the working directory", "")
-      .integer("Snapshots", "Field snapshots after the initial one, evenly spaced; 0: none", "10",
-               non_negative())
+      .integer("Snapshots",
+               "Field snapshots after the initial one, evenly spaced over End Time (a shot "
+               "stopped once decided ends with one); 0: none. By default 10 unless Snapshot "
+               "Interval is given",
+               "", non_negative(), true)
+      .quantity("Snapshot Interval", units::kTime,
+                "Instead of Snapshots: simulated time between field snapshots, whatever End "
+                "Time, so a shot that stops early or is extended keeps the same frame rate "
+                "(and ends with a snapshot of its last step)",
+                "", positive())
       .text("Fields",
             "Snapshot fields: any of displacement, velocity, force, damage (with laminate regions "
             "damage also writes fiber_damage, matrix_damage and delamination: broken fractions "

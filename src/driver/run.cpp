@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <sstream>
 
+#include "pdimpact/contact/impactor_surface.hpp"
 #include "pdimpact/core/version.hpp"
 #include "pdimpact/driver/progress.hpp"
 #include "pdimpact/driver/simulation.hpp"
@@ -55,8 +57,22 @@ RunSummary Simulation::run(std::ostream& log) {
         dir + "/deck_as_run.xml",
         "<!-- " + file_ + " as run by pdimpact " + version() + " -->\n" + deck_xml_);
   }
-  output::FieldWriter fields(dir, global, block(nodes_.x), block(nodes_.volume),
-                             block(nodes_.material), block(nodes_.region));
+  output::MeshData mesh{global,
+                        block(nodes_.x),
+                        block(nodes_.volume),
+                        block(nodes_.material),
+                        block(nodes_.region),
+                        {},
+                        {}};
+  if (lamina_) {
+    for (const auto& lamina : laminae_) mesh.material_names.push_back(lamina.name);
+  } else {
+    for (const auto& material : materials_) mesh.material_names.push_back(material.name);
+  }
+  for (const auto& region : regions_) mesh.region_names.push_back(region.name);
+  std::optional<SurfaceMesh> body;
+  if (impactor_) body = impactor_surface(impactor_->shape, impactor_->axis);
+  output::FieldWriter fields(dir, mesh, std::move(body));
   std::optional<output::HistoryWriter> history;
   if (writer) history.emplace(dir + "/history.csv", history_columns());
   const int n = nodes_.owned;
@@ -69,21 +85,26 @@ RunSummary Simulation::run(std::ostream& log) {
     timers_.time("output", [&] {
       std::vector<output::FieldData> data;
       for (const auto& name : output_.fields) {
-        if (name == "displacement") data.push_back({name, 3, block(u_)});
-        if (name == "velocity") data.push_back({name, 3, block(v_)});
-        if (name == "force") data.push_back({name, 3, block(f_)});
+        if (name == "displacement") data.push_back({name, 3, block(u_), "m"});
+        if (name == "velocity") data.push_back({name, 3, block(v_), "m/s"});
+        if (name == "force") data.push_back({name, 3, block(f_), "N/m^3"});
         if (name == "damage") {
           compute_damage(bond_data(), damage, n);
-          data.push_back({name, 1, block(damage)});
+          data.push_back({name, 1, block(damage), "1"});
           if (lamina_) {
             compute_lamina_damage(*lamina_, family_damage, n);
-            data.push_back({"fiber_damage", 1, block(family_damage.fiber)});
-            data.push_back({"matrix_damage", 1, block(family_damage.matrix)});
-            data.push_back({"delamination", 1, block(family_damage.delamination)});
+            data.push_back({"fiber_damage", 1, block(family_damage.fiber), "1"});
+            data.push_back({"matrix_damage", 1, block(family_damage.matrix), "1"});
+            data.push_back({"delamination", 1, block(family_damage.delamination), "1"});
           }
         }
       }
-      fields.write(step_, time_, data);
+      if (impactor_) {
+        const output::RigidBodyState body{impactor_->position, impactor_->velocity};
+        fields.write(step_, time_, data, &body);
+      } else {
+        fields.write(step_, time_, data);
+      }
     });
   };
   auto record = [&] {
@@ -108,18 +129,23 @@ RunSummary Simulation::run(std::ostream& log) {
   timers_.reset();
   Progress progress(log, total_steps_, output_.progress_interval);
   // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
-  // With more snapshots than steps, one per step.
+  // With more snapshots than steps, one per step. With a Snapshot Interval h, snapshot k is due
+  // at step round(k h / dt), however long the run goes, and the last step gets one too.
+  const bool by_interval = output_.snapshot_interval > 0;
+  const bool snapshots_on = by_interval || output_.snapshots > 0;
+  const long snapshot_count = by_interval ? std::numeric_limits<long>::max() : output_.snapshots;
   long snapshots_due = 0;
   auto due_step = [&](long k) {
-    return std::llround(static_cast<double>(k) * total_steps_ / output_.snapshots);
+    return by_interval ? std::llround(static_cast<double>(k) * output_.snapshot_interval / dt_)
+                       : std::llround(static_cast<double>(k) * total_steps_ / output_.snapshots);
   };
-  while (snapshots_due < output_.snapshots && due_step(snapshots_due + 1) <= step_) {
+  while (snapshots_due < snapshot_count && due_step(snapshots_due + 1) <= step_) {
     ++snapshots_due;  // a restarted run keeps the schedule of the run it continues
   }
   Outcome outcome = Outcome::Undecided;
   bool extended = total_steps_ > end_steps_ && shot_;
   long snapshot_step = -1;
-  if (output_.snapshots > 0) {
+  if (snapshots_on) {
     snapshot();
     snapshot_step = step_;
   }
@@ -146,16 +172,16 @@ RunSummary Simulation::run(std::ostream& log) {
       // collective: every rank writes its block
       timers_.time("output", [&] { write_checkpoint(dir + "/checkpoint.h5"); });
     }
-    if (output_.snapshots > 0 && snapshots_due < output_.snapshots &&
-        step_ >= due_step(snapshots_due + 1)) {
-      while (snapshots_due < output_.snapshots && step_ >= due_step(snapshots_due + 1)) {
+    if (snapshots_on && snapshots_due < snapshot_count && step_ >= due_step(snapshots_due + 1)) {
+      while (snapshots_due < snapshot_count && step_ >= due_step(snapshots_due + 1)) {
         ++snapshots_due;
       }
       snapshot();
       snapshot_step = step_;
     }
-    if (last && extended && output_.snapshots > 0 && snapshot_step != step_) {
-      snapshot();  // the schedule was laid out for End Time: the extended end gets its own
+    if (last && (extended || by_interval) && snapshots_on && snapshot_step != step_) {
+      // an even schedule was laid out for End Time: the extended end gets its own
+      snapshot();
       snapshot_step = step_;
     }
     progress.update(step_, time_, last);

@@ -152,7 +152,14 @@ Simulation::Simulation(const input::Deck& deck)
   const input::Section out = root.sublist("Output");
   output_.directory = out.text("Directory");
   if (output_.directory.empty()) output_.directory = default_output_directory(file_);
-  output_.snapshots = out.integer("Snapshots");
+  if (out.has("Snapshots") && out.has("Snapshot Interval")) {
+    out.fail("Snapshot Interval", "give Snapshots or Snapshot Interval, not both");
+  }
+  output_.snapshots = out.has("Snapshots") ? out.integer("Snapshots") : 10;
+  if (out.has("Snapshot Interval")) {
+    output_.snapshot_interval = out.quantity("Snapshot Interval", units::kTime);
+    output_.snapshots = 0;
+  }
   output_.fields = split_words(out.text("Fields"));
   for (const auto& f : output_.fields) {
     if (f != "displacement" && f != "velocity" && f != "force" && f != "damage") {

@@ -118,8 +118,8 @@ Schema& Schema::real(const std::string& name, const std::string& doc, const std:
 }
 
 Schema& Schema::integer(const std::string& name, const std::string& doc, const std::string& def,
-                        Range range) {
-  Parameter p = make(name, Kind::Integer, doc, def, def.empty());
+                        Range range, bool optional) {
+  Parameter p = make(name, Kind::Integer, doc, def, def.empty() && !optional);
   p.range = range;
   parameters_.push_back(p);
   return *this;

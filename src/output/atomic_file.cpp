@@ -52,8 +52,8 @@ void make_directory(const std::string& path) {
 }
 
 bool is_output_file_name(const std::string& name) {
-  for (const char* ours :
-       {"mesh.h5", "fields.xdmf", "history.csv", "summary.txt", "checkpoint.h5", "shot.csv"}) {
+  for (const char* ours : {"mesh.h5", "fields.xdmf", "impactor.xdmf", "history.csv", "summary.txt",
+                           "checkpoint.h5", "shot.csv", "deck_as_run.xml"}) {
     if (name == ours) return true;
   }
   // snapshot_<8 digits>.h5

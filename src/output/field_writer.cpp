@@ -11,17 +11,29 @@
 
 namespace pdimpact::output {
 
-FieldWriter::FieldWriter(std::string directory, int node_count,
-                         const std::vector<double>& coordinates, const std::vector<double>& volume,
-                         const std::vector<double>& material, const std::vector<double>& region)
-    : directory_(std::move(directory)), node_count_(node_count) {
-  const RowBlock block = even_block(node_count, comm::rank(), comm::size());
+namespace {
+
+/// "0 = name0, 1 = name1, ..." for the "names" attribute of an id dataset.
+std::string id_names(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    text += (k ? ", " : "") + std::to_string(k) + " = " + names[k];
+  }
+  return text;
+}
+
+}  // namespace
+
+FieldWriter::FieldWriter(std::string directory, const MeshData& mesh,
+                         std::optional<SurfaceMesh> body)
+    : directory_(std::move(directory)), node_count_(mesh.node_count), body_(std::move(body)) {
+  const RowBlock block = even_block(node_count_, comm::rank(), comm::size());
   first_row_ = block.first;
   rows_ = block.count;
   if (comm::root()) make_directory(directory_);
   comm::max(0);  // the directory exists before any rank opens a file in it
-  const std::vector<int> material_ids(material.begin(), material.end()),
-      region_ids(region.begin(), region.end());
+  const std::vector<int> material_ids(mesh.material.begin(), mesh.material.end()),
+      region_ids(mesh.region.begin(), mesh.region.end());
   // Each node a vertex cell (the Polyvertex topology's connectivity: the Xdmf3 readers draw
   // nothing without it).
   std::vector<int> vertices(rows_);
@@ -29,17 +41,32 @@ FieldWriter::FieldWriter(std::string directory, int node_count,
   write_atomically_together(directory_ + "/mesh.h5", [&](const std::string& path) {
     H5File file(path, H5File::Mode::Create, true);
     const hsize_t n = node_count_;
-    file.dataset_rows("coordinates", H5T_NATIVE_DOUBLE, coordinates.data(), n, 3, first_row_,
+    file.dataset_rows("coordinates", H5T_NATIVE_DOUBLE, mesh.coordinates.data(), n, 3, first_row_,
                       rows_);
-    file.dataset_rows("volume", H5T_NATIVE_DOUBLE, volume.data(), n, 1, first_row_, rows_);
+    file.dataset_rows("volume", H5T_NATIVE_DOUBLE, mesh.volume.data(), n, 1, first_row_, rows_);
     file.dataset_rows("material", H5T_NATIVE_INT, material_ids.data(), n, 1, first_row_, rows_);
     file.dataset_rows("region", H5T_NATIVE_INT, region_ids.data(), n, 1, first_row_, rows_);
     file.dataset_rows("vertices", H5T_NATIVE_INT, vertices.data(), n, 1, first_row_, rows_);
+    file.text_attribute("/coordinates", "units", "m");
+    file.text_attribute("/volume", "units", "m^3");
+    file.text_attribute("/material", "names", id_names(mesh.material_names));
+    file.text_attribute("/region", "names", id_names(mesh.region_names));
+    if (body_) {
+      // The body is one block, written by rank 0.
+      const hsize_t points = body_->points.size() / 3, facets = body_->triangles.size() / 3;
+      const bool root = comm::root();
+      file.dataset_rows("impactor_surface", H5T_NATIVE_DOUBLE, body_->points.data(), points, 3, 0,
+                        root ? points : 0);
+      file.dataset_rows("impactor_triangles", H5T_NATIVE_INT, body_->triangles.data(), facets, 3, 0,
+                        root ? facets : 0);
+      file.text_attribute("/impactor_surface", "units", "m");
+    }
     file.close();
   });
 }
 
-void FieldWriter::write(long step, double time, const std::vector<FieldData>& fields) {
+void FieldWriter::write(long step, double time, const std::vector<FieldData>& fields,
+                        const RigidBodyState* body) {
   char name[64];
   std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
   const std::string path = directory_ + "/" + name;
@@ -47,19 +74,38 @@ void FieldWriter::write(long step, double time, const std::vector<FieldData>& fi
   write_atomically_together(path, [&](const std::string& temporary) {
     H5File file(temporary, H5File::Mode::Create, true);
     file.attribute("time", time);
-    file.attribute("step", static_cast<double>(step));
+    file.integer_attribute("step", step);
     for (const auto& f : fields) {
       if (f.values.size() != static_cast<std::size_t>(rows_) * f.components) {
         throw RunError("field " + f.name + " has the wrong size");
       }
       file.dataset_rows(f.name, H5T_NATIVE_DOUBLE, f.values.data(), node_count_, f.components,
                         first_row_, rows_);
+      file.text_attribute("/" + f.name, "units", f.units);
       entry.fields.emplace_back(f.name, f.components);
+    }
+    if (body_) {
+      if (!body) throw RunError("snapshot " + path + " has no impactor state");
+      const std::size_t points = body_->points.size() / 3;
+      std::vector<double> where(3 * points), velocity(3 * points);
+      for (std::size_t k = 0; k < 3 * points; ++k) {
+        where[k] = body->position[k % 3] + body_->points[k];
+        velocity[k] = body->velocity[k % 3];
+      }
+      const hsize_t rows = comm::root() ? points : 0;
+      file.dataset_rows("impactor_points", H5T_NATIVE_DOUBLE, where.data(), points, 3, 0, rows);
+      file.dataset_rows("impactor_velocity", H5T_NATIVE_DOUBLE, velocity.data(), points, 3, 0,
+                        rows);
+      file.text_attribute("/impactor_points", "units", "m");
+      file.text_attribute("/impactor_velocity", "units", "m/s");
     }
     file.close();
   });
   snapshots_.push_back(entry);
-  if (comm::root()) write_xdmf();
+  if (comm::root()) {
+    write_xdmf();
+    if (body_) write_body_xdmf();
+  }
 }
 
 void FieldWriter::write_xdmf() const {
@@ -96,6 +142,30 @@ void FieldWriter::write_xdmf() const {
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   write_text_atomically(directory_ + "/fields.xdmf", x.str());
+}
+
+void FieldWriter::write_body_xdmf() const {
+  std::ostringstream x;
+  x.precision(17);
+  const std::size_t points = body_->points.size() / 3, facets = body_->triangles.size() / 3;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"impactor\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& s : snapshots_) {
+    x << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << s.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << facets << "\">\n"
+      << "     <DataItem Dimensions=\"" << facets << " 3\" NumberType=\"Int\" Precision=\"4\" "
+      << "Format=\"HDF\">mesh.h5:/impactor_triangles</DataItem>\n    </Topology>\n"
+      << "    <Geometry GeometryType=\"XYZ\">\n"
+      << "     <DataItem Dimensions=\"" << points << " 3\" NumberType=\"Float\" Precision=\"8\" "
+      << "Format=\"HDF\">" << s.file << ":/impactor_points</DataItem>\n    </Geometry>\n"
+      << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
+      << "     <DataItem Dimensions=\"" << points << " 3\" NumberType=\"Float\" Precision=\"8\" "
+      << "Format=\"HDF\">" << s.file << ":/impactor_velocity</DataItem>\n    </Attribute>\n"
+      << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  write_text_atomically(directory_ + "/impactor.xdmf", x.str());
 }
 
 }  // namespace pdimpact::output

@@ -88,15 +88,39 @@ void H5File::dataset_rows(const std::string& name, hid_t type, const void* data,
   }
 }
 
-void H5File::attribute(const std::string& name, double value) {
+void H5File::scalar_attribute(const std::string& object, const std::string& name, hid_t type,
+                              const void* value) {
   const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr =
-      H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t attr = H5Acreate_by_name(id_, object.c_str(), name.c_str(), type, space, H5P_DEFAULT,
+                                       H5P_DEFAULT, H5P_DEFAULT);
   const bool created = all_ranks_ok(attr >= 0);
-  const bool written = created && all_ranks_ok(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value) >= 0);
+  const bool written = created && all_ranks_ok(H5Awrite(attr, type, value) >= 0);
   if (attr >= 0 && created) H5Aclose(attr);
   H5Sclose(space);
-  if (!written) throw RunError("cannot write attribute " + name + " to " + path_);
+  if (!written) throw RunError("cannot write attribute " + name + " of " + object + " to " + path_);
+}
+
+void H5File::attribute(const std::string& name, double value) {
+  scalar_attribute("/", name, H5T_NATIVE_DOUBLE, &value);
+}
+
+void H5File::integer_attribute(const std::string& name, long long value) {
+  scalar_attribute("/", name, H5T_NATIVE_LLONG, &value);
+}
+
+void H5File::text_attribute(const std::string& object, const std::string& name,
+                            const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const char* text = value.c_str();
+  try {
+    scalar_attribute(object, name, type, &text);
+  } catch (...) {
+    H5Tclose(type);
+    throw;
+  }
+  H5Tclose(type);
 }
 
 void H5File::read(const std::string& name, hid_t type, void* data, hsize_t rows,

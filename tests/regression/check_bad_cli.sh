@@ -60,6 +60,8 @@ expect 1 "Impactor/Velocty: unknown parameter; did you mean 'Velocity'?" \
   "$exe" check "$deck" --set "Impactor/Velocty=0 0 -10 m/s"
 expect 1 "Output/Snapshots (from --set): int value 'ten' is not a whole number" \
   "$exe" check "$deck" --set "Output/Snapshots=ten"
+expect 1 "Output/Snapshot Interval: give Snapshots or Snapshot Interval, not both" \
+  "$exe" check "$deck" --set "Output/Snapshot Interval=10 us"
 expect 1 "Impactor/Velocity: unknown unit 'furlongs'" "$exe" check "$deck" --set "Impactor/Velocity=0 0 -1 furlongs"
 expect 2 "--set: give Path/Name=value" "$exe" check "$deck" --set "Impactor/Velocity"
 OMP_NUM_THREADS=2 timeout 120 "$exe" run "$deck" --output "$work/slow" \

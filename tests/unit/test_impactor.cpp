@@ -67,6 +67,8 @@ TEST(Impactor, ShapesPenetrationDepths) {
   const double below[3] = {0, 0, -0.75};
   EXPECT_DOUBLE_EQ(sphere.penetration(below, axis, n), 0.25);
   EXPECT_DOUBLE_EQ(n[2], -1.0);
+  const double rear[3] = {0, 0.6, 0.6};  // behind the centre: the ball has no "behind"
+  EXPECT_NEAR(sphere.penetration(rear, axis, n), 1 - 0.6 * std::sqrt(2.0), 1e-15);
   ImpactorShape nose{ImpactorShape::Type::HemisphericalCylinder, 1.0, 3.0, 0};
   const double side[3] = {0.9, 0, 1.5};  // on the cylinder, behind the nose centre
   EXPECT_NEAR(nose.penetration(side, axis, n), 0.1, 1e-15);

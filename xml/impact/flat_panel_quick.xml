@@ -67,7 +67,9 @@
     <Parameter name="End Time" type="string" value="1.5 ms"/>
   </ParameterList>
   <ParameterList name="Output">
-    <Parameter name="Snapshots" type="int" value="10"/>
+    <!-- A frame every 25 us however early the shot is decided (about 10 for a shot decided
+         at 0.25 ms; an even spread over End Time would give 2). -->
+    <Parameter name="Snapshot Interval" type="string" value="25 us"/>
     <Parameter name="History Interval" type="int" value="20"/>
   </ParameterList>
 </ParameterList>

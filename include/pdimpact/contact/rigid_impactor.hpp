@@ -80,10 +80,11 @@ KOKKOS_INLINE_FUNCTION double ImpactorShape::penetration(const double p[3], cons
     for (int k = 0; k < 3; ++k) n[k] = -a[k];
     return depth_back;
   };
-  if (t < -length) return -1.0;  // behind the impactor
+  if (type == Type::Sphere) return sphere(0, 0, radius);
+  if (t < -length) return -1.0;  // behind the cylinder
   switch (type) {
     case Type::Sphere:
-      return sphere(0, 0, radius);
+      break;
     case Type::HemisphericalCylinder:
       if (t >= 0) return sphere(0, 0, radius);
       return side_or_back(radius - r);

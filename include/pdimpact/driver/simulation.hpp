@@ -31,7 +31,8 @@ namespace pdimpact {
 
 struct OutputSettings {
   std::string directory;
-  int snapshots = 10;
+  int snapshots = 10;            // evenly spaced over the run
+  double snapshot_interval = 0;  // [s] instead of `snapshots` where > 0
   std::vector<std::string> fields;
   int history_interval = 10;
   double progress_interval = 5.0;  // wall seconds

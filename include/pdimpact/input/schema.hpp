@@ -71,7 +71,7 @@ class Schema {
   Schema& real(const std::string& name, const std::string& doc, const std::string& def,
                Range range = {}, bool optional = false);
   Schema& integer(const std::string& name, const std::string& doc, const std::string& def,
-                  Range range = {});
+                  Range range = {}, bool optional = false);
   Schema& boolean(const std::string& name, const std::string& doc, bool def);
   Schema& choice(const std::string& name, const std::string& doc, std::vector<std::string> choices,
                  const std::string& def = "");

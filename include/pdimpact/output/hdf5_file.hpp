@@ -1,8 +1,8 @@
 #pragma once
 // A small RAII wrapper over the HDF5 C API for the flat files pdimpact writes and reads: named
 // datasets (1-D or N x k, written and read in blocks of rows, by one rank or by all together
-// with MPI-IO) and scalar attributes on the root group. Every failure is a RunError
-// naming the file and the dataset.
+// with MPI-IO), scalar attributes on the root group and text attributes (units, names). Every
+// failure is a RunError naming the file and the dataset.
 #include <hdf5.h>
 
 #include <string>
@@ -24,6 +24,9 @@ class H5File {
   void dataset_rows(const std::string& name, hid_t type, const void* data, hsize_t rows,
                     hsize_t cols, hsize_t first, hsize_t count);
   void attribute(const std::string& name, double value);
+  void integer_attribute(const std::string& name, long long value);
+  /// A text attribute of the dataset or group `object` (e.g. "/" or "/coordinates").
+  void text_attribute(const std::string& object, const std::string& name, const std::string& value);
   /// Reads a dataset into `data` (rows x cols elements of `type`); the shape must match.
   void read(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols) const;
   /// Reads rows [first, first + count) of a rows x cols dataset; the shape must match.
@@ -40,6 +43,8 @@ class H5File {
   bool parallel_ = false;  // opened with MPI-IO by every rank
   /// `ok` on every rank (collective when parallel_).
   bool all_ranks_ok(bool ok) const;
+  void scalar_attribute(const std::string& object, const std::string& name, hid_t type,
+                        const void* value);
 };
 
 }  // namespace pdimpact::output
