@@ -10,6 +10,7 @@ add_library(pdimpact_core
   geometry/region.cpp
   geometry/node_set.cpp
   family/bond_list.cpp
+  family/bond_filter.cpp
   material/pmb.cpp
   material/pmb_properties.cpp
   material/laminate.cpp

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(pdimpact_unit_tests
   unit/test_main.cpp
   unit/test_neighbor_search.cpp
+  unit/test_bond_filter.cpp
   unit/test_pmb_patch.cpp
   unit/test_conservation.cpp
   unit/test_wave_speed.cpp
@@ -60,6 +61,9 @@ add_test(NAME cli_paraview_reads_impact_output
           ${CMAKE_CURRENT_BINARY_DIR}/paraview_impact_check auto)
 set_tests_properties(cli_paraview_reads_output cli_paraview_reads_impact_output
                      PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli_bond_filter_precrack
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_precrack.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/precracked_plate.xml ${CMAKE_CURRENT_BINARY_DIR}/precrack_check)
 add_test(NAME cli_threads_1_vs_2
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/small_tension.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_check)

@@ -126,6 +126,9 @@ void Simulation::print_check(std::ostream& os) const {
                : ", material " + materials_[r.material].name)
        << "\n";
   }
+  for (const auto& [name, cut] : filter_cuts_) {
+    os << "  bond filter " << name << ": " << cut << " bonds not made (a pre-crack)\n";
+  }
   const double continuum = continuum_family_moment(horizon_);
   for (const auto& m : materials_) {
     os << "  material " << m.name << " (PMB): density " << format(m.density, units::kDensity)

@@ -34,6 +34,23 @@ input::SchemaPtr discretization_schema() {
   return s;
 }
 
+input::SchemaPtr bond_filter_schema() {
+  using namespace input;
+  auto s = std::make_shared<Schema>(
+      "A pre-crack: the rectangle Corner + s Edge A + t Edge B (s, t in [0, 1]; the edges "
+      "perpendicular). No bond whose reference segment crosses it is made, so its two sides "
+      "are free crack faces from the start (no damage is counted for them). Place it between "
+      "node planes: a node exactly on its plane counts as lying on the side Edge A x Edge B "
+      "points away from. `pdimpact check` prints the bonds each filter cuts; one that cuts none "
+      "is an error.");
+  s->vector("Corner", units::kLength, 3, "One corner of the rectangle", "", true)
+      .vector("Edge A", units::kLength, 3, "First edge from the corner (its length included)", "",
+              true)
+      .vector("Edge B", units::kLength, 3, "Second edge from the corner, perpendicular to Edge A",
+              "", true);
+  return s;
+}
+
 input::SchemaPtr material_schema() {
   auto material = std::make_shared<input::Schema>(
       "A material, referenced by name from regions (PMB) or laminates (Lamina).");
@@ -171,6 +188,8 @@ input::SchemaPtr deck_schema() {
       .sublist("Laminates", list_of("Laminates by name.", "laminate", laminate_schema()))
       .sublist("Regions",
                list_of("Regions by name; each is one lattice block.", "region", region_schema()))
+      .sublist("Bond Filters", list_of("Pre-cracks by name: planar rectangles no bond crosses.",
+                                       "bond filter", bond_filter_schema()))
       .sublist("Node Sets", list_of("Node sets by name, for boundary conditions.", "node set",
                                     node_set_schema()))
       .sublist("Boundary Conditions", list_of("Boundary conditions by name.", "boundary condition",

@@ -9,6 +9,7 @@
 #include "pdimpact/contact/impactor_path.hpp"
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/driver/memory_estimate.hpp"
+#include "pdimpact/family/bond_filter.hpp"
 #include "pdimpact/input/deck_fingerprint.hpp"
 #include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/parallel/comm.hpp"
@@ -108,6 +109,7 @@ Simulation::Simulation(const input::Deck& deck)
   }
   nodes_ = generate_nodes(regions_, file_);
   bonds_ = build_bond_list(nodes_.x, horizon_);
+  read_bond_filters(root.sublist("Bond Filters"));
   if (any_laminate) {
     lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
     bonds_ = lamina_->bonds;
@@ -318,6 +320,37 @@ void Simulation::note_horizon_beyond_body(const input::Section& discretization) 
                         " is larger than the whole body (its largest extent " +
                         units::format(largest, units::kLength) +
                         "): every node bonds to almost every other, and no part is bulk");
+  }
+}
+
+void Simulation::read_bond_filters(const input::Section& list) {
+  std::vector<BondFilter> filters;
+  for (const auto& name : list.sublist_names()) {
+    const input::Section f = list.sublist(name);
+    BondFilter filter{name, f.vector3("Corner", units::kLength),
+                      f.vector3("Edge A", units::kLength), f.vector3("Edge B", units::kLength)};
+    const auto& a = filter.edge_a;
+    const auto& b = filter.edge_b;
+    const double aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2],
+                 bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2],
+                 ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    if (!(aa > 0)) f.fail("Edge A", "must not be zero");
+    if (!(bb > 0)) f.fail("Edge B", "must not be zero");
+    if (std::fabs(ab) > 1e-9 * std::sqrt(aa * bb)) {
+      f.fail("Edge B", "must be perpendicular to Edge A (the filter is a rectangle)");
+    }
+    filters.push_back(filter);
+  }
+  std::vector<std::int64_t> cut;
+  bonds_ = remove_filtered_bonds(bonds_, nodes_.x, filters, cut);
+  for (std::size_t k = 0; k < filters.size(); ++k) {
+    if (cut[k] == 0) {
+      list.sublist(filters[k].name)
+          .fail("Corner",
+                "the filter cuts no bond: the rectangle must cross the body (between nodes less "
+                "than a horizon apart)");
+    }
+    filter_cuts_.emplace_back(filters[k].name, cut[k]);
   }
 }
 

@@ -62,6 +62,11 @@ expect 1 "Output/Snapshots (from --set): int value 'ten' is not a whole number" 
   "$exe" check "$deck" --set "Output/Snapshots=ten"
 expect 1 "Output/Snapshot Interval: give Snapshots or Snapshot Interval, not both" \
   "$exe" check "$deck" --set "Output/Snapshot Interval=10 us"
+cracked=$(dirname "$deck")/precracked_plate.xml
+expect 1 "Bond Filters/edge crack/Edge B: must be perpendicular to Edge A" \
+  "$exe" check "$cracked" --set "Bond Filters/edge crack/Edge B=0 1 4 mm"
+expect 1 "Bond Filters/edge crack/Corner: the filter cuts no bond" \
+  "$exe" check "$cracked" --set "Bond Filters/edge crack/Corner=0 -6 10 mm"
 expect 1 "Impactor/Velocity: unknown unit 'furlongs'" "$exe" check "$deck" --set "Impactor/Velocity=0 0 -1 furlongs"
 expect 2 "--set: give Path/Name=value" "$exe" check "$deck" --set "Impactor/Velocity"
 OMP_NUM_THREADS=2 timeout 120 "$exe" run "$deck" --output "$work/slow" \

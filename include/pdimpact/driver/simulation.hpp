@@ -142,6 +142,8 @@ class Simulation {
   void note_horizon_beyond_body(const input::Section& discretization);
   /// Refuses an impactor that overlaps the target at t = 0 or whose path misses it.
   void check_impactor_path(const input::Section& impactor) const;
+  /// Leaves the bonds that cross a Bond Filter out of bonds_ (before any calibration).
+  void read_bond_filters(const input::Section& list);
   /// Moves the end of an undecided shot by a chunk, up to Maximum Extension; false when there
   /// is no extension left. Says so on `log` unless it is null.
   bool extend_undecided_shot(std::ostream* log);
@@ -154,6 +156,7 @@ class Simulation {
   std::string deck_xml_;                   // the deck as run, written to the output
   std::string title_;
   std::vector<std::string> warnings_;  // printed by check and at the start of a run
+  std::vector<std::pair<std::string, std::int64_t>> filter_cuts_;  // bonds each filter cut
   MemoryEstimate memory_estimate_;
   double memory_limit_ = 0;  // [bytes]; 0: unknown
   double grid_spacing_ = 0;
