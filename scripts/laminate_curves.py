@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The reference paper's Fig. 5 for pdimpact's lamina model: runs the shipped coupon decks and
 writes the stress-strain plots as PNG, with their figures; with --check it also asserts them
 (the regression tests use this).
@@ -34,6 +34,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 MSI = 6.894757293168361e9
+KSI = MSI / 1000  # stresses in ksi beside moduli in Msi, as the paper's Table 1
 INCH = 0.0254
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -97,16 +98,16 @@ def off_axis(exe, out, check):
     clt = off_axis_modulus(30)
     print(f"off-axis 30: initial slope {initial / MSI:.3f} Msi, CLT E_x(30) {clt / MSI:.3f} Msi, "
           f"ratio {initial / clt:.4f}")
-    print(f"  failure after strain {strain[last]:.5f}, stress {stress[last] / 1e6:.1f} MPa; "
+    print(f"  failure after strain {strain[last]:.5f}, stress {stress[last] / KSI:.1f} ksi; "
           f"secant {secant / MSI:.3f} Msi = {secant / initial:.3f} of the initial slope; "
           f"first damage at x = {first_damage / INCH:.2f} in")
 
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.plot(100 * strain[: last + 2], stress[: last + 2] / 1e6, "o-", ms=3, label="pdimpact")
+    ax.plot(100 * strain[: last + 2], stress[: last + 2] / KSI, "o-", ms=3, label="pdimpact")
     line = np.array([0, strain[last] * 1.1])
-    ax.plot(100 * line, clt * line / 1e6, "k--", label=f"linear CLT, E_x = {clt / MSI:.2f} Msi")
+    ax.plot(100 * line, clt * line / KSI, "k--", label=f"linear CLT, E_x = {clt / MSI:.2f} Msi")
     ax.set_xlabel("strain [%]")
-    ax.set_ylabel("stress [MPa]")
+    ax.set_ylabel("stress [ksi]")
     ax.set_title("30° off-axis tension, IM7/8552")
     ax.legend()
     fig.tight_layout()
@@ -135,16 +136,16 @@ def rates(exe, out, check):
     shift = float(np.mean(np.interp(grid, e2, s2) - np.interp(grid, e1, s1)))
     predicted = modulus * tau * (1000 - 100)
     print(f"rates: strip modulus {modulus / MSI:.3f} Msi ({modulus / (22.05 * MSI):.4f} of E11); "
-          f"shift 1000/s - 100/s {shift / 1e6:.2f} MPa, predicted E tau (900/s) "
-          f"{predicted / 1e6:.2f} MPa, ratio {shift / predicted:.4f}")
+          f"shift 1000/s - 100/s {shift / KSI:.3f} ksi, predicted E tau (900/s) "
+          f"{predicted / KSI:.3f} ksi, ratio {shift / predicted:.4f}")
 
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for rate, (e, s) in curves.items():
-        ax.plot(100 * e, s / 1e6, label=f"{rate}/s")
-    ax.plot(100 * grid, (np.interp(grid, e1, s1) + predicted) / 1e6, "k:",
+        ax.plot(100 * e, s / KSI, label=f"{rate}/s")
+    ax.plot(100 * grid, (np.interp(grid, e1, s1) + predicted) / KSI, "k:",
             label="100/s + E τ (900/s), predicted")
     ax.set_xlabel("strain [%]")
-    ax.set_ylabel("stress [MPa]")
+    ax.set_ylabel("stress [ksi]")
     ax.set_title(f"0° strip at two strain rates (τ = {tau * 1e6:g} µs)")
     ax.legend()
     fig.tight_layout()

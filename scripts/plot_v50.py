@@ -1,12 +1,22 @@
-#!/usr/bin/env python3
-"""Plots of a `pdimpact v50` series: residual against impact velocity with the Lambert-Jonas fit,
-P(perforation) against impact velocity with the probit fit and its 95 % band, the impactor's
-velocity history per shot, a top-view damage map per shot and an energy balance per shot.
+#!/usr/bin/python3
+"""Plots of a `pdimpact v50` series or of one run (`pdimpact plot DIR` calls this).
 
-usage: plot_v50.py <v50 directory>
+A series (DIR holds shots.csv): residual against impact velocity with the Lambert-Jonas fit,
+P(perforation) against impact velocity with the probit fit and its 95 % band, the impactor's
+velocity history of every shot, a top-view damage map and an energy balance per shot.
+One run (DIR holds summary.txt and history.csv): its energy balance (energy.png), the
+impactor's velocity history (velocity_history.png) and the damage map (damage.png).
+
+Lengths, areas and speeds are in the deck's unit system: US (in, in², ft/s) when the deck's
+Grid Spacing is in inches or feet, else SI (mm, cm², m/s); --units us or si overrides it.
+Every figure is titled with the deck's file name and Title.
+
+usage: plot_v50.py DIR [--units us|si]
 """
+import argparse
 import csv
 import os
+import re
 import sys
 
 import h5py
@@ -16,12 +26,43 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-FT = 0.3048
+
+class Units:
+    """The unit system of the plots: names and sizes in SI of a length, an area and a speed."""
+
+    def __init__(self, system):
+        us = system == "us"
+        self.length, self.length_m = ("in", 0.0254) if us else ("mm", 1e-3)
+        self.area, self.area_m2 = ("in²", 0.0254**2) if us else ("cm²", 1e-4)
+        self.speed, self.speed_m_s = ("ft/s", 0.3048) if us else ("m/s", 1.0)
 
 
-def save(fig, directory, name):
+def deck_units(run_dir):
+    """'us' when the deck as run gives its Grid Spacing in in or ft, else 'si'."""
+    path = os.path.join(run_dir, "deck_as_run.xml")
+    if os.path.exists(path):
+        with open(path) as f:
+            found = re.search(r'name="Grid Spacing"[^>]*value="[^"]*?(in|ft)"', f.read())
+        if found:
+            return "us"
+    return "si"
+
+
+def deck_title(run_dir):
+    """'<deck file>: <Title>' from the run's summary.txt, or '' without one."""
+    path = os.path.join(run_dir, "summary.txt")
+    if not os.path.exists(path):
+        return ""
+    summary = read_key_values(path)
+    deck = os.path.basename(summary.get("deck", "").split(" (")[0])
+    return f"{deck}: {summary.get('title', '')}".strip(": ")
+
+
+def save(fig, directory, name, title):
+    if title:
+        fig.suptitle(title, fontsize=9, y=1.0)
     fig.tight_layout()
-    fig.savefig(os.path.join(directory, name), dpi=120)
+    fig.savefig(os.path.join(directory, name), dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -30,182 +71,227 @@ def read_key_values(path):
         return dict(line.split(": ", 1) for line in f.read().splitlines() if ": " in line)
 
 
-def shot_history(directory, shot):
-    """The shot's history.csv rows, or None where the shot left none."""
-    path = os.path.join(directory, shot["directory"], "history.csv")
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return list(csv.DictReader(f))
+def speed(shot, key, u):
+    return float(shot[key]) / u.speed_m_s
 
 
-def residual_plot(directory, shots, limit):
+def residual_plot(directory, shots, limit, u, title):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for outcome, marker in (("perforation", "o"), ("rebound", "s"), ("embedded", "^"),
                             ("missed", "x"), ("undecided", "+")):
         sel = [s for s in shots if s["outcome"] == outcome]
         if sel:
-            ax.plot([float(s["impact_velocity_ft_s"]) for s in sel],
-                    [float(s["residual_velocity_m_s"]) / FT for s in sel], marker, label=outcome)
+            ax.plot([speed(s, "impact_velocity_m_s", u) for s in sel],
+                    [speed(s, "residual_velocity_m_s", u) for s in sel], marker, label=outcome)
     a, vbl = float(limit["lambert_jonas_a"]), float(limit["lambert_jonas_vbl_m_s"])
     speeds = np.array([float(s["impact_velocity_m_s"]) for s in shots])
     if limit.get("lambert_jonas") == "fitted" and a > 0:
         v = np.linspace(vbl, speeds.max() * 1.05, 200)
-        ax.plot(v / FT, a * np.sqrt(np.maximum(v**2 - vbl**2, 0)) / FT, "k-",
-                label=f"Lambert-Jonas, v_bl = {vbl / FT:.0f} ft/s")
+        ax.plot(v / u.speed_m_s, a * np.sqrt(np.maximum(v**2 - vbl**2, 0)) / u.speed_m_s, "k-",
+                label=f"Lambert-Jonas, v_bl = {vbl / u.speed_m_s:.0f} {u.speed}")
     v50 = float(limit["v50_m_s"])
     if v50 > 0:
-        ax.axvline(v50 / FT, color="tab:red", ls="--", label=f"V50 = {v50 / FT:.0f} ft/s")
+        ax.axvline(v50 / u.speed_m_s, color="tab:red", ls="--",
+                   label=f"V50 = {v50 / u.speed_m_s:.0f} {u.speed}")
     ax.axhline(0, color="gray", lw=0.5)
-    ax.set_xlabel("impact velocity [ft/s]")
-    ax.set_ylabel("residual velocity [ft/s] (< 0: rebound)")
+    ax.set_xlabel(f"impact velocity [{u.speed}]")
+    ax.set_ylabel(f"residual velocity [{u.speed}] (< 0: rebound)")
     ax.legend(fontsize=8)
-    save(fig, directory, "v50_residual.png")
+    save(fig, directory, "v50_residual.png", title)
 
 
-def probit_plot(directory, shots, limit):
+def probit_plot(directory, shots, limit, u, title):
     """Outcomes (1 perforation, 0 rebound or embedded) and the fitted P(perforation) with band."""
     path = os.path.join(directory, "v50_probit.csv")
     if not os.path.exists(path):
         return
     with open(path) as f:
         curve = list(csv.DictReader(f))
-    v = np.array([float(r["speed_m_s"]) for r in curve]) / FT
+    v = np.array([float(r["speed_m_s"]) for r in curve]) / u.speed_m_s
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.fill_between(v, [float(r["low"]) for r in curve], [float(r["high"]) for r in curve],
                     color="tab:blue", alpha=0.2, label="95 % band (profile likelihood)")
     ax.plot(v, [float(r["probability"]) for r in curve], "tab:blue", label="probit fit")
     for outcome, y, marker in (("perforation", 1, "o"), ("rebound", 0, "s"), ("embedded", 0, "^")):
-        sel = [float(s["impact_velocity_ft_s"]) for s in shots if s["outcome"] == outcome]
+        sel = [speed(s, "impact_velocity_m_s", u) for s in shots if s["outcome"] == outcome]
         if sel:
             ax.plot(sel, [y] * len(sel), marker, mfc="none", label=outcome)
-    v50 = float(limit["v50_m_s"]) / FT
+    v50 = float(limit["v50_m_s"]) / u.speed_m_s
     low, high = limit["v50_low_m_s"], limit["v50_high_m_s"]
-    interval = ", ".join("unbounded" if x == "unbounded" else f"{float(x) / FT:.0f}"
+    interval = ", ".join("unbounded" if x == "unbounded" else f"{float(x) / u.speed_m_s:.0f}"
                          for x in (low, high))
-    ax.axvline(v50, color="tab:red", ls="--", label=f"V50 = {v50:.0f} ft/s [{interval}]")
-    ax.set_xlabel("impact velocity [ft/s]")
+    ax.axvline(v50, color="tab:red", ls="--", label=f"V50 = {v50:.0f} {u.speed} [{interval}]")
+    ax.set_xlabel(f"impact velocity [{u.speed}]")
     ax.set_ylabel("P(perforation)")
     ax.set_ylim(-0.05, 1.05)
     ax.legend(fontsize=8)
-    save(fig, directory, "v50_probit.png")
+    save(fig, directory, "v50_probit.png", title)
 
 
-def history_plot(directory, shots):
+def history_plot(directory, runs, u, title, name):
+    """The impactor's velocity along its initial flight direction, one curve per run."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for s in shots:
-        rows = shot_history(directory, s)
-        if rows is None:
+    drawn = False
+    for run_dir, label in runs:
+        rows = read_history(run_dir)
+        if rows is None or "impactor_vx_m_s" not in rows[0]:
             continue
         t = np.array([float(r["time_s"]) for r in rows])
         v = np.array([[float(r[f"impactor_v{c}_m_s"]) for c in "xyz"] for r in rows])
         axis = v[0] / np.linalg.norm(v[0])
-        ax.plot(t * 1e6, v @ axis / FT, label=f"{float(s['impact_velocity_ft_s']):.0f} ft/s "
-                f"({s['outcome']})")
+        ax.plot(t * 1e6, v @ axis / u.speed_m_s, label=label)
+        drawn = True
+    if not drawn:
+        plt.close(fig)
+        return
     ax.set_xlabel("time [us]")
-    ax.set_ylabel("impactor velocity along its axis [ft/s]")
+    ax.set_ylabel(f"impactor velocity along its axis [{u.speed}]")
     ax.legend(fontsize=7)
-    save(fig, directory, "v50_velocity_histories.png")
+    save(fig, directory, name, title)
 
 
-def damage_maps(directory, shots):
-    """Top views of the last snapshot: the largest damage through the thickness at each in-plane
+def damage_map(run_dir, out_dir, name, label, u, title):
+    """Top view of the last snapshot: the largest damage through the thickness at each in-plane
     position; for laminates one panel per family (fibre, matrix, delamination), with the damage
-    extents from the shot's summary in the title."""
-    for s in shots:
-        shot_dir = os.path.join(directory, s["directory"])
-        snaps = sorted(f for f in os.listdir(shot_dir) if f.startswith("snapshot_"))
-        if not snaps or not os.path.exists(os.path.join(shot_dir, "mesh.h5")):
-            continue
-        with h5py.File(os.path.join(shot_dir, "mesh.h5")) as m, \
-                h5py.File(os.path.join(shot_dir, snaps[-1])) as f:
-            if "damage" not in f:
-                continue
-            x = m["coordinates"][...]
-            names = [n for n in ("fiber_damage", "matrix_damage", "delamination") if n in f]
-            fields = {n: f[n][...] for n in (names or ["damage"])}
-            held = (np.all(f["displacement"][...] == 0, axis=1)
-                    if "displacement" in f else np.zeros(len(x), dtype=bool))
-        keys = np.round(x[:, :2], 9)
-        unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-        inverse = inverse.ravel()
-        outside_clamp = ""
-        if "delamination" in fields and held.any():
-            # Columns whose nodes are all held (a clamp: displacement exactly 0) are left out.
-            clamped = np.ones(len(unique), dtype=bool)
-            np.logical_and.at(clamped, inverse, held)
-            delaminated = np.zeros(len(unique), dtype=bool)
-            np.logical_or.at(delaminated, inverse, fields["delamination"] > 0)
-            cell = np.min(np.diff(np.unique(unique[:, 0]))) ** 2
-            outside_clamp = (f", {np.count_nonzero(delaminated & ~clamped) * cell / 0.0254**2:.1f}"
-                             " in² outside the clamp")
-        fig, axes = plt.subplots(1, len(fields), figsize=(4.6 * len(fields), 4.4), squeeze=False)
-        for ax, (name, d) in zip(axes[0], fields.items()):
-            top = np.zeros(len(unique))
-            np.maximum.at(top, inverse, d)
-            sc = ax.scatter(unique[:, 0] / 0.0254, unique[:, 1] / 0.0254, c=top, s=3,
-                            cmap="inferno", vmin=0, vmax=1, marker="s")
-            fig.colorbar(sc, ax=ax, label=f"{name.replace('_', ' ')} (max through thickness)")
-            ax.set_aspect("equal")
-            ax.set_xlabel("x [in]")
-            ax.set_ylabel("y [in]")
-        title = f"{float(s['impact_velocity_ft_s']):.0f} ft/s: {s['outcome']}"
-        summary_path = os.path.join(shot_dir, "summary.txt")
-        if os.path.exists(summary_path):
-            summary = read_key_values(summary_path)
-            if "damage_extent_x_m" in summary:
-                title += (f"; damage extent {float(summary['damage_extent_x_m']) / 0.0254:.1f} x "
-                          f"{float(summary['damage_extent_y_m']) / 0.0254:.1f} in, delaminated "
-                          f"(projected) {float(summary['projected_delaminated_area_m2']) / 0.0254**2:.1f} in²"
-                          f"{outside_clamp}")
-        fig.suptitle(title)
-        save(fig, directory, f"damage_{s['directory']}.png")
+    extents from the run's summary in the title."""
+    snaps = sorted(f for f in os.listdir(run_dir) if f.startswith("snapshot_"))
+    if not snaps or not os.path.exists(os.path.join(run_dir, "mesh.h5")):
+        return
+    with h5py.File(os.path.join(run_dir, "mesh.h5")) as m, \
+            h5py.File(os.path.join(run_dir, snaps[-1])) as f:
+        if "damage" not in f:
+            return
+        x = m["coordinates"][...]
+        names = [n for n in ("fiber_damage", "matrix_damage", "delamination") if n in f]
+        fields = {n: f[n][...] for n in (names or ["damage"])}
+        held = (np.all(f["displacement"][...] == 0, axis=1)
+                if "displacement" in f else np.zeros(len(x), dtype=bool))
+    keys = np.round(x[:, :2], 9)
+    unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+    inverse = inverse.ravel()
+    outside_clamp = ""
+    if "delamination" in fields and held.any():
+        # Columns whose nodes are all held (a clamp: displacement exactly 0) are left out.
+        clamped = np.ones(len(unique), dtype=bool)
+        np.logical_and.at(clamped, inverse, held)
+        delaminated = np.zeros(len(unique), dtype=bool)
+        np.logical_or.at(delaminated, inverse, fields["delamination"] > 0)
+        cell = np.min(np.diff(np.unique(unique[:, 0]))) ** 2
+        outside_clamp = (f", {np.count_nonzero(delaminated & ~clamped) * cell / u.area_m2:.1f}"
+                         f" {u.area} outside the clamp")
+    fig, axes = plt.subplots(1, len(fields), figsize=(4.6 * len(fields), 4.4), squeeze=False)
+    for ax, (field, d) in zip(axes[0], fields.items()):
+        top = np.zeros(len(unique))
+        np.maximum.at(top, inverse, d)
+        sc = ax.scatter(unique[:, 0] / u.length_m, unique[:, 1] / u.length_m, c=top, s=3,
+                        cmap="inferno", vmin=0, vmax=1, marker="s")
+        fig.colorbar(sc, ax=ax, label=f"{field.replace('_', ' ')} (max through thickness)")
+        ax.set_aspect("equal")
+        ax.set_xlabel(f"x [{u.length}]")
+        ax.set_ylabel(f"y [{u.length}]")
+    heading = label
+    summary_path = os.path.join(run_dir, "summary.txt")
+    if os.path.exists(summary_path):
+        summary = read_key_values(summary_path)
+        if "damage_extent_x_m" in summary:
+            heading += (f"; damage extent {float(summary['damage_extent_x_m']) / u.length_m:.1f}"
+                        f" x {float(summary['damage_extent_y_m']) / u.length_m:.1f} {u.length},"
+                        " delaminated (projected) "
+                        f"{float(summary['projected_delaminated_area_m2']) / u.area_m2:.1f}"
+                        f" {u.area}{outside_clamp}")
+    save(fig, out_dir, name, f"{title}\n{heading}" if title else heading)
 
 
-def energy_plots(directory, shots):
-    """Each shot's energies from history.csv: panel kinetic and strain, the rate term's viscous
+def energy_plot(run_dir, out_dir, name, label, title):
+    """A run's energies from history.csv: panel kinetic and strain, the rate term's viscous
     dissipation, what bond breakage dissipated (laminates), the impactor's kinetic, contact and
-    short-range energies, and the rest of the impact energy: the integration's error (and, in
+    short-range energies, and the rest of the initial energy: the integration's error (and, in
     histories without a breakage column, the breakage)."""
-    parts = [("kinetic_energy_J", "panel kinetic"), ("strain_energy_J", "strain"),
-             ("viscous_dissipation_J", "viscous (rate term)"),
+    rows = read_history(run_dir)
+    if rows is None:
+        return
+    impactor = "impactor_kinetic_energy_J" in rows[0]
+    parts = [("kinetic_energy_J", "panel kinetic" if impactor else "kinetic"),
+             ("strain_energy_J", "strain"), ("viscous_dissipation_J", "viscous (rate term)"),
              ("breakage_dissipation_J", "bond breakage (dissipated)"),
              ("impactor_kinetic_energy_J", "impactor kinetic"), ("contact_energy_J", "contact"),
              ("short_range_energy_J", "short-range")]
-    for s in shots:
-        rows = shot_history(directory, s)
-        if rows is None:
-            continue
-        t = np.array([float(r["time_s"]) for r in rows]) * 1e6
-        fig, ax = plt.subplots(figsize=(6.4, 4.5))
-        total = np.zeros(len(t))
-        for key, label in parts:
-            if key in rows[0]:
-                e = np.array([float(r[key]) for r in rows])
-                total += e
-                ax.plot(t, e, label=label)
-        rest = ("rest: the integration's error" if "breakage_dissipation_J" in rows[0]
-                else "rest: bond breakage (not counted) + error")
-        ax.plot(t, total[0] - total, "k--", label=rest)
-        ax.set_xlabel("time [us]")
-        ax.set_ylabel("energy [J]")
-        ax.set_title(f"{float(s['impact_velocity_ft_s']):.0f} ft/s ({s['outcome']}): energy balance",
-                     fontsize=10)
-        ax.legend(fontsize=7)
-        save(fig, directory, f"energy_{s['directory']}.png")
+    t = np.array([float(r["time_s"]) for r in rows]) * 1e6
+    fig, ax = plt.subplots(figsize=(6.4, 4.5))
+    total = np.zeros(len(t))
+    for key, part in parts:
+        if key in rows[0]:
+            e = np.array([float(r[key]) for r in rows])
+            total += e
+            ax.plot(t, e, label=part)
+    rest = ("rest: the integration's error" if "breakage_dissipation_J" in rows[0]
+            else "rest: bond breakage (not counted) + error")
+    ax.plot(t, total[0] - total, "k--", label=rest)
+    ax.set_xlabel("time [us]")
+    ax.set_ylabel("energy [J]")
+    ax.set_title(f"{label}: energy balance", fontsize=10)
+    ax.legend(fontsize=7)
+    save(fig, out_dir, name, title)
 
 
-def main():
-    directory = sys.argv[1]
+def read_history(run_dir):
+    """A run's history.csv rows, or None where it left none."""
+    path = os.path.join(run_dir, "history.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def plot_series(directory, u):
     with open(os.path.join(directory, "shots.csv")) as f:
         shots = list(csv.DictReader(f))
     limit = read_key_values(os.path.join(directory, "v50.txt"))
-    residual_plot(directory, shots, limit)
-    probit_plot(directory, shots, limit)
-    history_plot(directory, shots)
-    damage_maps(directory, shots)
-    energy_plots(directory, shots)
-    print(f"plots written to {directory}/")
+    shot_dirs = [os.path.join(directory, s["directory"]) for s in shots]
+    title = next((deck_title(d) for d in shot_dirs if deck_title(d)), "")
+    labels = [f"{speed(s, 'impact_velocity_m_s', u):.0f} {u.speed} ({s['outcome']})"
+              for s in shots]
+    residual_plot(directory, shots, limit, u, title)
+    probit_plot(directory, shots, limit, u, title)
+    history_plot(directory, list(zip(shot_dirs, labels)), u, title,
+                 "v50_velocity_histories.png")
+    for s, run_dir, label in zip(shots, shot_dirs, labels):
+        if os.path.isdir(run_dir):
+            damage_map(run_dir, directory, f"damage_{s['directory']}.png", label, u, title)
+            energy_plot(run_dir, directory, f"energy_{s['directory']}.png", label, title)
+
+
+def plot_run(directory, u):
+    title = deck_title(directory)
+    summary = read_key_values(os.path.join(directory, "summary.txt"))
+    label = "the run"
+    if "outcome" in summary:
+        label = (f"{float(summary['impact_velocity_m_s']) / u.speed_m_s:.0f} {u.speed} "
+                 f"({summary['outcome']})")
+    history_plot(directory, [(directory, label)], u, title, "velocity_history.png")
+    damage_map(directory, directory, "damage.png", label, u, title)
+    energy_plot(directory, directory, "energy.png", label, title)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("directory")
+    parser.add_argument("--units", choices=("us", "si"), default=None)
+    args = parser.parse_args()
+    directory = args.directory
+    series = os.path.exists(os.path.join(directory, "shots.csv"))
+    if not series and not os.path.exists(os.path.join(directory, "summary.txt")):
+        sys.exit(f"error: {directory} holds neither a series (shots.csv) nor a finished run "
+                 "(summary.txt)")
+    if args.units is None:
+        first = directory
+        if series:
+            shot_dirs = sorted(d for d in os.listdir(directory) if d.startswith("shot_"))
+            first = os.path.join(directory, shot_dirs[0]) if shot_dirs else directory
+        args.units = deck_units(first)
+    u = Units(args.units)
+    (plot_series if series else plot_run)(directory, u)
+    print(f"plots written to {directory}/ (units: {u.length}, {u.area}, {u.speed})")
 
 
 if __name__ == "__main__":

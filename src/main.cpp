@@ -29,6 +29,8 @@ const char* kUsage =
     "  check deck.xml   validate the deck; print the derived values and every parameter\n"
     "                   (defaults marked *)\n"
     "  v50   deck.xml   shots that bracket the ballistic limit (deck's Ballistic Limit list)\n"
+    "  plot  DIR        make the plots of a finished run or v50 series again (in DIR),\n"
+    "                   in the deck's units or --units us / si\n"
     "  help             print the reference of every deck parameter (Markdown)\n"
     "  --version        print the version and the git commit it was built from\n"
     "  --output DIR     write output to DIR instead of the deck's Output/Directory\n"
@@ -51,6 +53,27 @@ int plot_ballistic_limit(const std::string& dir) {
     std::cerr << "note: plots not made (" << command << " failed); the tables are complete\n";
   }
   return 0;
+}
+
+/// `pdimpact plot DIR [--units us|si]`: the plots of a finished run or series, made again.
+int plot_command(int argc, char* argv[]) {
+  if (argc < 3 || !std::strncmp(argv[2], "--", 2)) {
+    std::cerr << "pdimpact plot: give the directory of a run or of a v50 series\n" << kUsage;
+    return 2;
+  }
+  std::string command =
+      std::string(PDIMPACT_PYTHON) + " " + PDIMPACT_PLOT_V50 + " '" + argv[2] + "'";
+  for (int a = 3; a < argc; ++a) {
+    const bool units = !std::strcmp(argv[a], "--units") && a + 1 < argc &&
+                       (!std::strcmp(argv[a + 1], "us") || !std::strcmp(argv[a + 1], "si"));
+    if (!units) {
+      std::cerr << "pdimpact plot: unknown option '" << argv[a]
+                << "' (the only option: --units us or --units si)\n";
+      return 2;
+    }
+    command += std::string(" --units ") + argv[++a];
+  }
+  return std::system(command.c_str()) == 0 ? 0 : 1;
 }
 
 /// An error's exit status and message: 1 for a deck, 3 for a run, 4 for anything else.
@@ -149,6 +172,7 @@ int main(int argc, char* argv[]) {
     std::cout << pdimpact::parameter_reference();
     return 0;
   }
+  if (command == "plot") return plot_command(argc, argv);
   if (command != "run" && command != "check" && command != "v50") {
     std::cerr << "pdimpact: unknown command '" << command << "'\n" << kUsage;
     return 2;

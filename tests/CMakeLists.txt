@@ -61,6 +61,9 @@ add_test(NAME cli_paraview_reads_impact_output
           ${CMAKE_CURRENT_BINARY_DIR}/paraview_impact_check auto)
 set_tests_properties(cli_paraview_reads_output cli_paraview_reads_impact_output
                      PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME build_directory_guard
+  COMMAND ${regression}/check_build_guard.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/build_guard)
 add_test(NAME cli_bond_filter_precrack
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_precrack.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/precracked_plate.xml ${CMAKE_CURRENT_BINARY_DIR}/precrack_check)

@@ -274,6 +274,17 @@ RunSummary Simulation::run(std::ostream& log) {
   log << "done: " << s.steps << " steps in " << std::setprecision(3) << s.wall_seconds
       << " s wall; broken bonds " << s.broken_bonds << "; summary in " << dir << "/summary.txt"
       << std::endl;
+  if (shot_) {
+    constexpr double kFoot = 0.3048;
+    log << "outcome: " << to_string(s.outcome) << "; impactor at " << std::setprecision(4)
+        << s.residual_velocity << " m/s (" << s.residual_velocity / kFoot
+        << " ft/s) along its flight, impact " << s.impact_velocity << " m/s ("
+        << s.impact_velocity / kFoot << " ft/s)" << std::endl;
+  }
+  if (snapshots_on) {
+    log << "fields: open " << dir << "/fields.xdmf" << (impactor_ ? " and impactor.xdmf" : "")
+        << " in ParaView" << std::endl;
+  }
   return s;
 }
 

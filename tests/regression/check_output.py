@@ -4,7 +4,10 @@ mesh.h5 and every snapshot hold the expected datasets and shapes, fields.xdmf re
 datasets that exist with the dimensions it states and a vertex cell per node (the Polyvertex
 topology's connectivity), history.csv and summary.txt are complete, and
 no partial file is left. Provenance: summary.txt's code_version is `pdimpact --version`'s, and
-deck_as_run.xml is the deck as run (a ParameterList that `pdimpact check` accepts).
+deck_as_run.xml is the deck as run (a ParameterList that `pdimpact check` accepts). Units
+and names: every dataset carries its "units", the id datasets their "names", the snapshot's
+step is an integer. `pdimpact plot` re-makes the run's plots in the deck's units (this SI
+deck: mm and m/s; --units us: inches).
 
 usage: check_output.py <pdimpact> <deck> <output directory> <expected snapshots>
 """
@@ -72,9 +75,31 @@ def main():
     assert ET.parse(as_run).getroot().tag == "ParameterList"
     subprocess.run([exe, "check", as_run], env=env, check=True, stdout=subprocess.DEVNULL,
                    timeout=600)
+    with h5py.File(os.path.join(out, "mesh.h5")) as mesh:
+        assert mesh["coordinates"].attrs["units"] == "m", dict(mesh["coordinates"].attrs)
+        assert mesh["volume"].attrs["units"] == "m^3"
+        assert mesh["material"].attrs["names"] == "0 = glass", dict(mesh["material"].attrs)
+        assert mesh["region"].attrs["names"] == "0 = plate", dict(mesh["region"].attrs)
+    with h5py.File(os.path.join(out, snaps[-1])) as f:
+        assert isinstance(f.attrs["step"], np.integer), type(f.attrs["step"])
+        assert f["displacement"].attrs["units"] == "m" and f["damage"].attrs["units"] == "1"
+    for units, unit in ((None, "mm"), ("us", "in")):
+        for png in ("energy.png", "damage.png"):
+            if os.path.exists(os.path.join(out, png)):
+                os.remove(os.path.join(out, png))
+        made = subprocess.run([exe, "plot", out] + (["--units", units] if units else []),
+                              capture_output=True, text=True, timeout=300)
+        assert made.returncode == 0 and f"units: {unit}," in made.stdout, (made.stdout,
+                                                                          made.stderr)
+        for png in ("energy.png", "damage.png"):
+            with open(os.path.join(out, png), "rb") as f:
+                assert f.read(8) == b"\x89PNG\r\n\x1a\n", png
+    refused = subprocess.run([exe, "plot", os.path.join(out, "no_such_run")],
+                             capture_output=True, text=True, timeout=60)
+    assert refused.returncode == 1 and "holds neither a series" in refused.stderr, refused
     print(f"{n} nodes, {len(snaps)} snapshots, {items} XDMF data items verified, "
-          f"{len(rows)} history rows")
-    print("1 passed, 0 failed")
+          f"{len(rows)} history rows; units, names and plots checked")
+    print("2 passed, 0 failed")
 
 
 if __name__ == "__main__":
