@@ -245,6 +245,11 @@ int main(int argc, char* argv[]) {
                  "checkpointed run's output stays as it is\n";
     return 2;
   }
+  // Where the user chose no thread binding, none: OpenMP threads then float like any process's
+  // (two runs side by side share the cores), and Kokkos does not warn on every command.
+  if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) {
+    setenv("OMP_PROC_BIND", "false", 0);
+  }
   Kokkos::ScopeGuard kokkos(argc, argv);
   // Past set-up, an error may strike one rank while the others wait for it in a collective
   // call: it ends them all (MPI_Abort) after printing.

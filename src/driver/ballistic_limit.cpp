@@ -530,14 +530,22 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
   fit_lambert_jonas(r);
   if (comm::root()) write_results(r, directory);
   const ProbitFit& p = r.probit;
+  // Both unit systems, 4 digits (the files keep full precision).
+  auto speed = [](double v) {
+    if (!std::isfinite(v)) return std::string("unbounded");
+    std::ostringstream os;
+    os.precision(4);
+    os << v << " m/s (" << v / kFoot << " ft/s)";
+    return os.str();
+  };
   if (p.fitted) {
-    log << "V50 = " << p.v50 << " m/s (" << p.v50 / kFoot << " ft/s), 95 % interval ["
-        << interval_end(p.v50_low) << ", " << interval_end(p.v50_high) << "] m/s; ";
+    log << "V50 = " << speed(p.v50) << ", 95 % interval " << speed(p.v50_low) << " to "
+        << speed(p.v50_high) << "; ";
   } else {
     log << "V50 not determined (one kind of outcome); ";
   }
-  log << "bracket [" << r.highest_stopped << ", " << r.lowest_perforated << "] m/s; table in "
-      << directory << "/shots.csv" << std::endl;
+  log << "bracket " << speed(r.highest_stopped) << " to " << speed(r.lowest_perforated)
+      << "; table in " << directory << "/shots.csv" << std::endl;
   return r;
 }
 
