@@ -5,16 +5,20 @@
 
 namespace pdimpact {
 
-void Progress::update(long step, double time, bool force) {
+void Progress::update(long step, double time, bool force,
+                      const std::function<std::string()>& state) {
   const double now = timer_.seconds();
   if (!force && now - last_ < interval_) return;
   last_ = now;
   const double fraction = total_ > 0 ? static_cast<double>(step) / total_ : 1.0;
   const double eta = fraction > 0 ? now * (1.0 - fraction) / fraction : 0.0;
   char line[160];
-  std::snprintf(line, sizeof line, "step %ld/%ld (%5.1f%%)  t = %.4e s  wall %.1f s  ETA %.1f s",
-                step, total_, 100.0 * fraction, time, now, eta);
-  out_ << line << std::endl;
+  std::snprintf(line, sizeof line, "step %ld/%ld (%5.1f%%)  t = %.4e s  wall %.1f s  ETA %s%.1f s",
+                step, total_, 100.0 * fraction, time, now, bound_ && step < total_ ? "<= " : "",
+                eta);
+  out_ << line;
+  if (state) out_ << "  " << state();
+  out_ << std::endl;
 }
 
 }  // namespace pdimpact

@@ -127,7 +127,8 @@ RunSummary Simulation::run(std::ostream& log) {
   while (shot_ && step_ > total_steps_ && extend_undecided_shot(nullptr)) {
   }
   timers_.reset();
-  Progress progress(log, total_steps_, output_.progress_interval);
+  Progress progress(log, total_steps_, output_.progress_interval,
+                    shot_ && output_.stop_when_decided);
   // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
   // With more snapshots than steps, one per step. With a Snapshot Interval h, snapshot k is due
   // at step round(k h / dt), however long the run goes, and the last step gets one too.
@@ -184,7 +185,13 @@ RunSummary Simulation::run(std::ostream& log) {
       snapshot();
       snapshot_step = step_;
     }
-    progress.update(step_, time_, last);
+    if (shot_) {
+      progress.update(step_, time_, last, [&] {
+        return "impactor " + units::format(shot_->residual_velocity(*impactor_), units::kVelocity);
+      });
+    } else {
+      progress.update(step_, time_, last);
+    }
   }
   if (shot_ && outcome == Outcome::Undecided) {
     log << "warning: the shot is undecided at t = " << units::format(time_, units::kTime) << " ("
