@@ -53,11 +53,11 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
   }
 }
 
-/// The dashpot of bond b = i -> j per volume of i: V_j tau c / |xi| (tau the mean of both ends').
-KOKKOS_INLINE_FUNCTION double dashpot_coefficient(const LaminaModel& m, const ScalarField& volume,
-                                                  int i, int j, std::int64_t b) {
-  return volume(j) * 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) *
-         m.bonds.inv_length(b);
+/// The dashpot of bond b = i -> j per volume of both ends: tau c / |xi| (tau the mean of both
+/// ends'), the same for both stored copies.
+KOKKOS_INLINE_FUNCTION double dashpot_coefficient(const LaminaModel& m, int i, int j,
+                                                  std::int64_t b) {
+  return 0.5 * (m.rate_time(i) + m.rate_time(j)) * m.micromodulus(b) * m.bonds.inv_length(b);
 }
 
 /// Chebyshev coefficients of exp(-x (1 + t)) on t in [-1, 1].
@@ -114,51 +114,54 @@ ViscousStep::ViscousStep(const LaminaModel& model, const ScalarField& density,
       KOKKOS_LAMBDA(int i, double& high) {
         double sum = 0;
         for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
-          sum += dashpot_coefficient(m, volume, i, m.bonds.neighbors(b), b);
+          const int j = m.bonds.neighbors(b);
+          sum += volume(j) * dashpot_coefficient(m, i, j, b);
         }
         const double bound = 2 * sum / density(i);
         high = bound > high ? bound : high;
       },
       Kokkos::Max<double>(lambda));
-  lambda_ = comm::max(lambda);
+  // Single-precision dashpots (DashpotField) may exceed their coefficients by 2^-23 of each:
+  // the bound keeps a margin of 1e-6 over that.
+  lambda_ = comm::max(lambda) * (1 + 1e-6);
   if (lambda_ > 0) series_ = chebyshev_exponential(0.5 * dt * lambda_, kTolerance);
   const int rows = static_cast<int>(volume.extent(0));
   for (VectorField* w : {&previous_, &current_, &next_, &result_, &mean_, &mean_force_}) {
     *w = VectorField("pdimpact::viscous_scratch", rows);
   }
-  dashpot_ = VectorField("pdimpact::viscous_dashpots", m.bonds.neighbors.extent(0));
+  dashpot_ = DashpotField("pdimpact::viscous_dashpots", m.bonds.neighbors.extent(0));
 }
 
 void ViscousStep::set_dashpots(const VectorField& y) const {
-  // Per stored bond: sqrt(V_j tau c (1 - d) / |xi|) e (0 when broken), so that the force of bond b
-  // on node i is (s_b . (w_j - w_i)) s_b.
+  // Per stored bond: sqrt(tau c (1 - d) / |xi|) e (0 when broken), so that the force of bond b
+  // on node i per its volume is V_j (s_b . (w_j - w_i)) s_b.
   const LaminaModel m = model_;
-  const ScalarField volume = volume_;
-  const VectorField s = dashpot_;
+  const DashpotField s = dashpot_;
   Kokkos::parallel_for(
       "pdimpact::viscous_dashpots", NodeRange(0, m.owned), KOKKOS_LAMBDA(int i) {
         for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
           const int j = m.bonds.neighbors(b);
           const double e0 = y(j, 0) - y(i, 0), e1 = y(j, 1) - y(i, 1), e2 = y(j, 2) - y(i, 2);
           const double r2 = e0 * e0 + e1 * e1 + e2 * e2;
-          const double g = dashpot_coefficient(m, volume, i, j, b);
+          const double g = dashpot_coefficient(m, i, j, b);
           // A softening interply pair's dashpot softens with it (interply_damage is 0 else).
           const double keep = 1 - m.interply_damage(b);
           const double scale = m.bonds.broken(b) || !(r2 > 0) ? 0.0 : sqrt_(keep * g / r2);
-          s(b, 0) = scale * e0;
-          s(b, 1) = scale * e1;
-          s(b, 2) = scale * e2;
+          s(b, 0) = static_cast<float>(scale * e0);
+          s(b, 1) = static_cast<float>(scale * e1);
+          s(b, 2) = static_cast<float>(scale * e2);
         }
       });
 }
 
 void ViscousStep::force(const VectorField& w, const VectorField& out) const {
   const LaminaModel m = model_;
-  const VectorField s = dashpot_;
+  const DashpotField s = dashpot_;
+  const ScalarField volume = volume_;
   Kokkos::parallel_for(
       "pdimpact::viscous_forces", NodeRange(0, m.owned), KOKKOS_LAMBDA(int i) {
         double f[3];
-        dashpot_force(m, s, w, i, f);
+        dashpot_force(m, s, volume, w, i, f);
         for (int d = 0; d < 3; ++d) out(i, d) = f[d];
       });
 }
@@ -173,8 +176,9 @@ void ViscousStep::apply(const VectorField& y, const VectorField& v, const Halo& 
   // w_{k+1} = 2 A w_k - w_{k-1}; exp(-dt M^-1 C) v = sum c_k w_k, the mean sum d_k w_k. One
   // kernel a term: node i's A w_k from its bonds, then its next w, both sums.
   const double to_a = 2.0 / lambda_;
-  const VectorField result = result_, mean = mean_, s = dashpot_, free = free_;
-  const ScalarField density = density_;
+  const VectorField result = result_, mean = mean_, free = free_;
+  const DashpotField s = dashpot_;
+  const ScalarField density = density_, volume = volume_;
   VectorField prev = previous_, cur = current_, next = next_;
   Kokkos::deep_copy(cur, v);
   const double c0 = series_.exponential[0], d0 = series_.mean[0];
@@ -192,7 +196,7 @@ void ViscousStep::apply(const VectorField& y, const VectorField& v, const Halo& 
     Kokkos::parallel_for(
         "pdimpact::viscous_series_term", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
           double f[3];  // -C w_{k-1} at node i, per volume
-          dashpot_force(m, s, cur, i, f);
+          dashpot_force(m, s, volume, cur, i, f);
           const double scale = to_a / density(i);
           for (int d = 0; d < 3; ++d) {
             const double aw = -scale * free(i, d) * f[d] - cur(i, d);
@@ -210,7 +214,6 @@ void ViscousStep::apply(const VectorField& y, const VectorField& v, const Halo& 
   // The supports' share: the mean viscous force on the held components over the substep.
   halo.exchange(mean);
   force(mean, mean_force_);
-  const ScalarField volume = volume_;
   const VectorField fbar = mean_force_;
   const double dt = dt_;
   double dissipated = 0;

@@ -8,11 +8,15 @@
 //    (omega^2 = 2 (c_n V / |xi|) (1 - cos(pi / 8)) / rho, the chain's lowest eigenvalue); the
 //    dissipation the step reports accounts for the initial kinetic energy once the motion has
 //    died out (within 1e-6).
+// 3. The single-precision dashpots: a bond's two copies exact negatives (C symmetric), and the
+//    substeps only dissipate.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -131,6 +135,53 @@ TEST(RateTerm, ColumnModeDecaysAsKelvinVoigt) {
     EXPECT_LT(energy_left / initial, 1e-8) << zeta;
     EXPECT_NEAR(sim.viscous_dissipation() / initial, 1.0, 1e-6) << zeta;
   }
+}
+
+// The single-precision dashpots keep C symmetric: on a [0/45/90/-45]2s plate (different angles,
+// so different micromoduli by direction) moved by a random velocity field for 20 steps, every
+// bond's two stored copies are exact negatives, s_ji = -s_ij bitwise, and the substeps only
+// dissipate (the counted viscous dissipation grows step by step).
+TEST(RateTerm, SinglePrecisionDashpotsAreAntisymmetricCopies) {
+  test::LaminateDeck d;
+  d.layup = "[0/45/90/-45]2s";
+  d.ply_thickness = "0.0072 in";
+  d.material = param("Rate Time", "0.16 us");
+  d.solver = param("Number of Steps", "20", "int");
+  Simulation sim(d.deck());
+  ASSERT_NE(sim.viscous_step(), nullptr);
+  auto v = Kokkos::create_mirror_view(sim.velocity());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> speed(-1.0, 1.0);
+  for (std::size_t i = 0; i < v.extent(0); ++i) {
+    for (int c = 0; c < 3; ++c) v(i, c) = speed(rng);
+  }
+  Kokkos::deep_copy(sim.velocity(), v);
+  double dissipated = 0;
+  for (int step = 0; step < 20; ++step) {
+    sim.step();
+    EXPECT_GE(sim.viscous_dissipation(), dissipated) << step;
+    dissipated = sim.viscous_dissipation();
+  }
+  EXPECT_GT(dissipated, 0);
+  const LaminaModel& m = *sim.lamina();
+  auto s = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.viscous_step()->dashpots());
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.offsets);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.neighbors);
+  std::map<std::pair<int, int>, std::int64_t> stored;
+  for (int i = 0; i < m.owned; ++i) {
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) stored[{i, neighbors(b)}] = b;
+  }
+  int pairs = 0, nonzero = 0;
+  for (const auto& [ends, b] : stored) {
+    const auto reverse = stored.find({ends.second, ends.first});
+    ASSERT_NE(reverse, stored.end());
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(s(b, c), -s(reverse->second, c)) << ends.first << "-" << ends.second;
+    }
+    ++pairs;
+    nonzero += s(b, 0) != 0 || s(b, 1) != 0 || s(b, 2) != 0;
+  }
+  EXPECT_GT(nonzero, pairs / 2);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@
 // substep (the operator is projected onto the free components); the mean viscous force over the
 // substep, which the supports carry, goes into their reactions. The substep's dissipation
 // (kinetic energy lost, plus the supports' work) is accumulated for the energy balance.
-// Memory: 24 B per stored bond (each bond's scaled direction) and 6 vectors per node.
+// Memory: 12 B per stored bond (each bond's scaled direction, single precision) and 6 vectors
+// per node.
 // Node sums run over each node's own bonds in list order: thread- and rank-count independent.
 #include <vector>
 
@@ -35,16 +36,28 @@
 
 namespace pdimpact {
 
-/// -(C w)_i per volume: sum over node i's bonds of (s_b . (w_j - w_i)) s_b, s the bonds' scaled
-/// directions (ViscousStep), in list order.
-KOKKOS_INLINE_FUNCTION void dashpot_force(const LaminaModel& m, const VectorField& s,
-                                          const VectorField& w, int i, double f[3]) {
+/// Each stored bond's scaled direction s_b = sqrt(tau c (1 - d) / |xi|) e, in single precision:
+/// the series streams it once a term, so its size sets the cost (12 instead of 24 bytes a
+/// bond). Rounding changes each dashpot's coefficient |s_b|^2 by at most 2^-23 of itself and
+/// its direction by at most 2^-23 rad. The volumes stay out of s_b, so that a bond's two copies
+/// are exact negatives (s_ji = -s_ij: the same coefficient, e from y_j - y_i and y_i - y_j), C
+/// stays symmetric positive semi-definite and the substep still only dissipates.
+using DashpotField = Kokkos::View<float* [3], Kokkos::LayoutRight, MemSpace>;
+
+/// -(C w)_i per volume of i: sum over node i's bonds of V_j (s_b . (w_j - w_i)) s_b (ViscousStep),
+/// in list order, in double precision.
+KOKKOS_INLINE_FUNCTION void dashpot_force(const LaminaModel& m, const DashpotField& s,
+                                          const ScalarField& volume, const VectorField& w, int i,
+                                          double f[3]) {
   f[0] = f[1] = f[2] = 0;
   for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
     const int j = m.bonds.neighbors(b);
-    const double along = s(b, 0) * (w(j, 0) - w(i, 0)) + s(b, 1) * (w(j, 1) - w(i, 1)) +
-                         s(b, 2) * (w(j, 2) - w(i, 2));
-    for (int d = 0; d < 3; ++d) f[d] += along * s(b, d);
+    const double s0 = s(b, 0), s1 = s(b, 1), s2 = s(b, 2);
+    const double along = volume(j) * (s0 * (w(j, 0) - w(i, 0)) + s1 * (w(j, 1) - w(i, 1)) +
+                                      s2 * (w(j, 2) - w(i, 2)));
+    f[0] += along * s0;
+    f[1] += along * s1;
+    f[2] += along * s2;
   }
 }
 
@@ -71,6 +84,8 @@ class ViscousStep {
   void set_dissipated(double joules) { dissipated_ = joules; }
   /// Upper bound of the spectral radius of M^-1 C [1/s], and the terms of the expansion.
   double spectral_bound() const { return lambda_; }
+  /// The last substep's scaled directions s_b (tests).
+  const DashpotField& dashpots() const { return dashpot_; }
   int terms() const { return static_cast<int>(series_.exponential.size()); }
 
  private:
@@ -87,7 +102,8 @@ class ViscousStep {
   double dt_ = 0, lambda_ = 0, dissipated_ = 0;
   ChebyshevExponential series_;
   VectorField previous_, current_, next_, result_, mean_, mean_force_;
-  VectorField dashpot_;  // per stored bond: sqrt(V_j tau c / |xi|) e at the substep's positions
+  DashpotField
+      dashpot_;  // per stored bond: sqrt(tau c (1 - d) / |xi|) e at the substep's positions
 };
 
 }  // namespace pdimpact
