@@ -245,6 +245,23 @@ int main(int argc, char* argv[]) {
                  "checkpointed run's output stays as it is\n";
     return 2;
   }
+  // OpenMP would ignore a thread count it cannot read, with a note, and run on its default.
+  if (const char* threads = std::getenv("OMP_NUM_THREADS")) {
+    const std::string text = std::string(threads) + ",";
+    bool counts = true;  // a comma-separated list (nested levels) of positive whole numbers
+    for (std::size_t at = 0, comma; counts && (comma = text.find(',', at)) != std::string::npos;
+         at = comma + 1) {
+      const std::string count = text.substr(at, comma - at);
+      counts = !count.empty() && count.size() <= 6 &&
+               count.find_first_not_of("0123456789") == std::string::npos && std::stoi(count) > 0;
+    }
+    if (!counts) {
+      std::cerr << "pdimpact: OMP_NUM_THREADS='" << threads
+                << "' is not a thread count; give a positive whole number, e.g. "
+                   "OMP_NUM_THREADS=2\n";
+      return 2;
+    }
+  }
   // Where the user chose no thread binding, none: OpenMP threads then float like any process's
   // (two runs side by side share the cores), and Kokkos does not warn on every command.
   if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) {

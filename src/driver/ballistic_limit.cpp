@@ -15,6 +15,7 @@
 #include "pdimpact/driver/deck_schema.hpp"
 #include "pdimpact/driver/shot_table.hpp"
 #include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/input/deck_fingerprint.hpp"
 #include "pdimpact/output/atomic_file.hpp"
 #include "pdimpact/parallel/comm.hpp"
 
@@ -346,6 +347,41 @@ MilStdEstimate mil_std_estimate(const std::vector<Shot>& shots, int pairs, doubl
   return e;
 }
 
+namespace {
+
+/// The series' deck in DIR/series.txt (its fingerprint, input/deck_fingerprint.hpp): written
+/// when a series starts, compared when one resumes, so that a resumed series cannot mix shots of
+/// two models (another fracture energy, layup or mesh).
+void check_series_deck(const input::Deck& deck, const std::string& directory, bool resume,
+                       std::ostream& log) {
+  const std::string path = directory + "/series.txt";
+  const std::string fingerprint = std::to_string(input::deck_fingerprint(deck.list()));
+  std::string recorded;
+  if (resume) {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("deck_fingerprint: ", 0) == 0) recorded = line.substr(18);
+    }
+    if (recorded.empty()) {
+      log << "warning: " << path << " is missing, so the shots in " << directory
+          << " cannot be checked to come from this deck" << std::endl;
+    } else if (recorded != fingerprint) {
+      throw InputError(deck.file(), "",
+                       "the deck differs from the one the series in " + directory +
+                           " was run with (" + path +
+                           "), so its shots would not be of one "
+                           "model: resume with that deck, or write this one elsewhere "
+                           "(--output)");
+    }
+  }
+  if (comm::root() && recorded.empty()) {
+    output::write_text_atomically(path, "deck: " + deck.file() + "\ndeck_fingerprint: " +
+                                            fingerprint + "\ncode_version: " + version() + "\n");
+  }
+}
+
+}  // namespace
+
 BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& directory,
                                    std::ostream& log, bool resume, int groups) {
   const input::Section root = deck.root();
@@ -373,6 +409,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
                         settings.quantity("Obliquity Scatter", units::kDimensionless)};
 
   if (comm::root()) output::make_directory(directory);
+  check_series_deck(deck, directory, resume, log);
   const std::vector<Shot> earlier =
       resume ? shared_shot_table(directory + "/shots.csv") : std::vector<Shot>();
   BallisticLimit r;
@@ -544,7 +581,10 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
   } else {
     log << "V50 not determined (one kind of outcome); ";
   }
-  log << "bracket " << speed(r.highest_stopped) << " to " << speed(r.lowest_perforated)
+  log << "bracket "
+      << (r.highest_stopped > 0 ? speed(r.highest_stopped) : std::string("(no stopped shot)"))
+      << " to "
+      << (r.lowest_perforated > 0 ? speed(r.lowest_perforated) : std::string("(no perforation)"))
       << "; table in " << directory << "/shots.csv" << std::endl;
   return r;
 }

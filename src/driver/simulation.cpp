@@ -163,9 +163,14 @@ Simulation::Simulation(const input::Deck& deck)
     output_.snapshots = 0;
   }
   output_.fields = split_words(out.text("Fields"));
-  for (const auto& f : output_.fields) {
+  for (std::size_t k = 0; k < output_.fields.size(); ++k) {
+    const std::string& f = output_.fields[k];
     if (f != "displacement" && f != "velocity" && f != "force" && f != "damage") {
       out.fail("Fields", "unknown field '" + f + "'; valid: displacement, velocity, force, damage");
+    }
+    if (std::find(output_.fields.begin(), output_.fields.begin() + k, f) !=
+        output_.fields.begin() + k) {
+      out.fail("Fields", "'" + f + "' is listed twice");
     }
   }
   output_.history_interval = out.integer("History Interval");

@@ -194,12 +194,39 @@ Deck Deck::with_override(const std::string& path, const std::string& value,
   auto copy = Teuchos::rcp(new Teuchos::ParameterList(*list_));
   Teuchos::ParameterList* list = copy.get();
   std::string rest = path;
+  const Schema* level = &schema;  // the schema of `list`, while the path follows one
   for (auto slash = rest.find('/'); slash != std::string::npos; slash = rest.find('/')) {
     const std::string name = rest.substr(0, slash);
     if (list->isParameter(name) && !list->isSublist(name)) {
       throw InputError(file_, where, "'" + name + "' is a parameter, not a sublist");
     }
-    list = &list->sublist(name);  // a new one is checked against the schema below
+    const Schema* next = nullptr;
+    if (level && level->entries_schema()) {
+      // A named entry (a material, a region, ...): a new one from --set is a misspelling far
+      // more often than a wish, and could not be complete anyway.
+      if (!list->isSublist(name)) {
+        std::vector<std::string> names;
+        for (auto it = list->begin(); it != list->end(); ++it) {
+          if (list->isSublist(list->name(it))) names.push_back(list->name(it));
+        }
+        std::string message = "the deck has no " + level->entries_what() + " '" + name + "'";
+        const auto near = near_names(name, names);
+        if (!near.empty()) message += "; did you mean '" + near.front() + "'?";
+        if (near.empty() && !names.empty()) {
+          message += " (it has:";
+          for (const auto& n : names) message += " '" + n + "'";
+          message += ")";
+        }
+        throw InputError(file_, where, message + "; --set changes what the deck defines");
+      }
+      next = level->entries_schema().get();
+    } else if (level) {
+      for (const auto& [sub, sub_schema] : level->sublists()) {
+        if (sub == name) next = sub_schema.get();
+      }
+    }
+    level = next;
+    list = &list->sublist(name);  // a new optional sublist is checked against the schema below
     rest = rest.substr(slash + 1);
   }
   if (rest.empty() || list->isSublist(rest)) {

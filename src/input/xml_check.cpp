@@ -165,8 +165,13 @@ bool read_deck_text(const std::string& path, std::string& text, std::string& why
   } else {
     std::ifstream in(path, std::ios::binary);
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    const bool utf16 = text.size() >= 2 && ((text[0] == '\xff' && text[1] == '\xfe') ||
+                                            (text[0] == '\xfe' && text[1] == '\xff'));
+    if (text.rfind("\xef\xbb\xbf", 0) == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
     if (!in && !in.eof()) {
       why = "cannot be read";
+    } else if (utf16) {
+      why = "is UTF-16 text; save it as UTF-8 (or ASCII)";
     } else if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
       why = "is empty, so not a deck";
     } else {

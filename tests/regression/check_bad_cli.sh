@@ -36,6 +36,11 @@ printf '%s\n%s\n' \
   "1,abc,0,0,rebound,0,0,0,0,0,0,shot_01" >"$work/series/shots.csv"
 expect 3 "shots.csv, row 2, column impact_velocity_m_s: 'abc' is not a number" \
   "$exe" v50 "$deck" --output "$work/series" --resume
+# Resuming a series with another deck than the one it was started with (series.txt).
+mkdir -p "$work/other_series"
+printf 'deck: other.xml\ndeck_fingerprint: 1\n' >"$work/other_series/series.txt"
+expect 1 "the deck differs from the one the series in $work/other_series was run with" \
+  "$exe" v50 "$deck" --output "$work/other_series" --resume
 # A run clears only files of its own names from its output directory; a restart may not write
 # into the checkpoint's own directory (it would delete the checkpoint first).
 out="$work/own_files"
@@ -62,6 +67,14 @@ expect 1 "Output/Snapshots (from --set): int value 'ten' is not a whole number" 
   "$exe" check "$deck" --set "Output/Snapshots=ten"
 expect 1 "Output/Snapshot Interval: give Snapshots or Snapshot Interval, not both" \
   "$exe" check "$deck" --set "Output/Snapshot Interval=10 us"
+expect 2 "OMP_NUM_THREADS='two' is not a thread count" env OMP_NUM_THREADS=two "$exe" check "$deck"
+expect 1 "Output/Fields: 'damage' is listed twice" \
+  "$exe" check "$deck" --set "Output/Fields=displacement damage damage"
+# Encodings: a UTF-8 byte-order mark is read past; UTF-16 gets a message that says so.
+{ printf '\xef\xbb\xbf'; cat "$deck"; } >"$work/bom.xml"
+expect 0 "is valid" "$exe" check "$work/bom.xml"
+iconv -f UTF-8 -t UTF-16 "$deck" >"$work/utf16.xml"
+expect 1 "the deck file is UTF-16 text; save it as UTF-8" "$exe" check "$work/utf16.xml"
 cracked=$(dirname "$deck")/precracked_plate.xml
 expect 1 "Bond Filters/edge crack/Edge B: must be perpendicular to Edge A" \
   "$exe" check "$cracked" --set "Bond Filters/edge crack/Edge B=0 1 4 mm"
