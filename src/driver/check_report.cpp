@@ -1,9 +1,12 @@
 // `pdimpact check`: the derived values a user should see before a long run.
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/parallel/comm.hpp"
@@ -72,6 +75,36 @@ void print_lamina_calibration(std::ostream& os, const LaminaModel& model) {
 
 }  // namespace
 
+std::string Simulation::output_size_warning() const {
+  // Upper bound: every snapshot the schedule allows up to the longest run (End Time plus the
+  // Maximum Extension of a shot), node-major doubles of each field.
+  const long longest = std::max(total_steps_, max_steps_);
+  double snapshots = 0;
+  if (output_.snapshot_interval > 0) {
+    snapshots = std::min(std::floor(longest * dt_ / output_.snapshot_interval),
+                         static_cast<double>(longest)) +
+                2;  // at most one a step
+  } else if (output_.snapshots > 0) {
+    snapshots = std::min<double>(output_.snapshots, static_cast<double>(longest)) + 2;
+  }
+  int components = 0;
+  for (const auto& f : output_.fields) {
+    components += f == "damage" ? (lamina_ ? 4 : 1) : 3;
+  }
+  const double bytes = snapshots * global_nodes_ * components * 8.0;
+  std::error_code ec;
+  std::filesystem::path where = std::filesystem::absolute(output_.directory, ec);
+  while (!where.empty() && !std::filesystem::exists(where, ec)) where = where.parent_path();
+  const auto space = std::filesystem::space(where, ec);
+  if (ec || bytes <= static_cast<double>(space.available)) return "";
+  std::ostringstream os;
+  os << std::setprecision(3) << "the snapshots may need up to " << bytes / (1 << 30) << " GiB ("
+     << snapshots << " snapshots of " << bytes / snapshots / (1 << 20) << " MiB), more than the "
+     << static_cast<double>(space.available) / (1 << 30) << " GiB free under " << where.string()
+     << "; a full disk would end the run: raise Output/Snapshot Interval or lower Snapshots";
+  return os.str();
+}
+
 void Simulation::print_check(std::ostream& os) const {
   using units::format;
   // Over all ranks (collective); memory is this rank's.
@@ -99,6 +132,7 @@ void Simulation::print_check(std::ostream& os) const {
 
   os << std::setprecision(6);
   for (const auto& w : warnings_) os << "warning: " << w << "\n";
+  if (const std::string w = output_size_warning(); !w.empty()) os << "warning: " << w << "\n";
   os << "Derived values\n"
      << "  nodes:                 " << n << "\n"
      << "  bonds:                 " << stored / 2 << " (" << stored

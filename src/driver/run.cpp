@@ -122,6 +122,9 @@ RunSummary Simulation::run(std::ostream& log) {
   }
   log << std::endl;
   for (const auto& w : warnings_) log << "warning: " << w << std::endl;
+  if (const std::string w = output_size_warning(); !w.empty()) {
+    log << "warning: " << w << std::endl;
+  }
   // A restarted run that had been extended goes on to the same extended end (before the
   // progress and snapshot schedules, which follow the end).
   while (shot_ && step_ > total_steps_ && extend_undecided_shot(nullptr)) {

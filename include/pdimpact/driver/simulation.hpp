@@ -142,6 +142,9 @@ class Simulation {
   void note_horizon_beyond_body(const input::Section& discretization);
   /// Refuses an impactor that overlaps the target at t = 0 or whose path misses it.
   void check_impactor_path(const input::Section& impactor) const;
+  /// A warning when the snapshots could need more than the free space under the output
+  /// directory (an upper estimate), else empty.
+  std::string output_size_warning() const;
   /// Leaves the bonds that cross a Bond Filter out of bonds_ (before any calibration).
   void read_bond_filters(const input::Section& list);
   /// Moves the end of an undecided shot by a chunk, up to Maximum Extension; false when there
