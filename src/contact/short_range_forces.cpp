@@ -135,7 +135,7 @@ void ShortRangeForces::rebuild() {
   halo_.exchange(position_);
   built_at_ = VectorField("pdimpact::short_range_built_at", rows);
   Kokkos::deep_copy(built_at_, position_);
-  pairs_ = build_bond_list(built_at_, reach);
+  pairs_ = build_bond_list(built_at_, reach, Binning::Bulk);
   // Partners in global id order: the same sums on any number of ranks.
   const auto offsets = pairs_.offsets;
   const auto partners = pairs_.neighbors;

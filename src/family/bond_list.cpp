@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/core/math.hpp"
@@ -27,10 +28,26 @@ struct CellGrid {
   }
 };
 
-CellGrid bin_nodes(const VectorField& x, double horizon) {
+/// The box the cells cover: all nodes, or (Binning::Bulk) the 0.1 % to 99.9 % quantiles of
+/// each coordinate, so that a few fragments flung far away do not stretch the cells over the
+/// whole body. Nodes outside the box fall into its boundary cells (CellGrid::axis_cell clamps):
+/// clamping keeps two nodes within one cell edge in the same or adjacent cells, so no pair is
+/// missed.
+void cell_box(const VectorField& x, Binning binning, double lo[3], double hi[3]) {
   const int n = static_cast<int>(x.extent(0));
-  CellGrid grid;
-  double lo[3], hi[3];
+  if (binning == Binning::Bulk && n >= 1000) {
+    const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+    std::vector<double> values(n);
+    const int k_lo = n / 1000, k_hi = n - 1 - n / 1000;
+    for (int d = 0; d < 3; ++d) {
+      for (int i = 0; i < n; ++i) values[i] = host(i, d);
+      std::nth_element(values.begin(), values.begin() + k_lo, values.end());
+      lo[d] = values[k_lo];
+      std::nth_element(values.begin(), values.begin() + k_hi, values.end());
+      hi[d] = values[k_hi];
+    }
+    return;
+  }
   for (int d = 0; d < 3; ++d) {
     Kokkos::parallel_reduce(
         "pdimpact::bounding_box_min", NodeRange(0, n),
@@ -41,6 +58,13 @@ CellGrid bin_nodes(const VectorField& x, double horizon) {
         KOKKOS_LAMBDA(int i, double& m) { m = x(i, d) > m ? x(i, d) : m; },
         Kokkos::Max<double>(hi[d]));
   }
+}
+
+CellGrid bin_nodes(const VectorField& x, double horizon, Binning binning) {
+  const int n = static_cast<int>(x.extent(0));
+  CellGrid grid;
+  double lo[3], hi[3];
+  cell_box(x, binning, lo, hi);
   double box_volume = 1;
   for (int d = 0; d < 3; ++d) box_volume *= hi[d] - lo[d] + horizon;
   const double cell = std::max(horizon, std::cbrt(box_volume / n));
@@ -127,7 +151,7 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const CellGrid& g, const VectorFie
 
 }  // namespace
 
-BondList build_bond_list(const VectorField& x, double horizon) {
+BondList build_bond_list(const VectorField& x, double horizon, Binning binning) {
   const int n = static_cast<int>(x.extent(0));
   BondList bonds;
   bonds.offsets = OffsetField("pdimpact::bond_offsets", n + 1);
@@ -137,7 +161,7 @@ BondList build_bond_list(const VectorField& x, double horizon) {
     bonds.broken = FlagField("pdimpact::bond_broken", 0);
     return bonds;
   }
-  const CellGrid grid = bin_nodes(x, horizon);
+  const CellGrid grid = bin_nodes(x, horizon, binning);
   const double horizon2 = horizon * horizon;
 
   OffsetField counts("pdimpact::bond_counts", n + 1);

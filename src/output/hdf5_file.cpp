@@ -149,6 +149,17 @@ void H5File::read_rows(const std::string& name, hid_t type, void* data, hsize_t 
   if (status < 0) throw RunError("cannot read dataset /" + name + " from " + path_);
 }
 
+hsize_t H5File::rows(const std::string& name) const {
+  const hid_t set = H5Dopen2(id_, name.c_str(), H5P_DEFAULT);
+  if (set < 0) throw RunError(path_ + " has no dataset /" + name);
+  const hid_t space = H5Dget_space(set);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  H5Sclose(space);
+  H5Dclose(set);
+  return dims[0];
+}
+
 bool H5File::has_attribute(const std::string& name) const {
   return H5Aexists(id_, name.c_str()) > 0;
 }

@@ -1,5 +1,6 @@
 // Must show 1: the cell-binned bond list equals the brute-force O(N^2) list, node by node, on a
-// lattice and on a randomly perturbed lattice.
+// lattice and on a randomly perturbed lattice; with the bulk binning of the contact pair lists
+// also when fragments lie far outside the bulk box.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,8 +29,9 @@ VectorField lattice(int nx, int ny, int nz, double h, double perturbation, unsig
   return x;
 }
 
-void expect_brute_force_families(const VectorField& x, double horizon) {
-  const BondList bonds = build_bond_list(x, horizon);
+void expect_brute_force_families(const VectorField& x, double horizon,
+                                 Binning binning = Binning::WholeBox) {
+  const BondList bonds = build_bond_list(x, horizon, binning);
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
   auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
   auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.neighbors);
@@ -67,6 +69,31 @@ TEST(NeighborSearch, PerturbedLatticeMatchesBruteForce) {
   // A horizon that is not a multiple of the spacing, and jitter up to 30 % of it, put many
   // pairs near the cut-off and across cell boundaries.
   expect_brute_force_families(lattice(13, 12, 10, 1e-3, 0.3, 7), 2.5e-3);
+}
+
+TEST(NeighborSearch, BulkBinningWithFarFragmentsMatchesBruteForce) {
+  // A perturbed lattice (4,000 nodes) and 8 triples of fragments (each node within the horizon
+  // of the next) up to 0.5 m away on every side: the bulk box leaves out the 4 outermost nodes
+  // on each side, so the farthest triples lie outside it, in its boundary cells. The pair
+  // lists must still be exact.
+  const VectorField body = lattice(20, 20, 10, 1e-3, 0.3, 11);
+  const int n = static_cast<int>(body.extent(0));
+  VectorField x("x", n + 24);
+  auto hx = Kokkos::create_mirror_view(x);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), body);
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) hx(i, d) = hb(i, d);
+  }
+  const double far[8][3] = {{0.5, 0.006, 0.004},  {-0.3, 0.2, 0.005},      {0.006, -0.45, 0.0},
+                            {0.004, 0.005, 0.3},  {0.2, 0.2, -0.2},        {0.0135, 0.002, 0.004},
+                            {0.006, 0.0125, 0.0}, {-0.0012, 0.003, 0.0105}};
+  for (int f = 0; f < 8; ++f) {
+    for (int k = 0; k < 3; ++k) {  // three nodes 0.8, 1.6 mm apart
+      for (int d = 0; d < 3; ++d) hx(n + 3 * f + k, d) = far[f][d] + (d == k ? 0.8e-3 * k : 0.0);
+    }
+  }
+  Kokkos::deep_copy(x, hx);
+  expect_brute_force_families(x, 2.5e-3, Binning::Bulk);
 }
 
 TEST(NeighborSearch, FullListIsSymmetric) {

@@ -16,8 +16,12 @@ struct BondList {
   std::int64_t count() const { return static_cast<std::int64_t>(neighbors.extent(0)); }
 };
 
-/// All pairs closer than `horizon` in the reference configuration, by cell binning: O(N).
-/// Row order is deterministic (cells in fixed order, nodes sorted within a cell).
-BondList build_bond_list(const VectorField& x, double horizon);
+/// How the cells are laid out: over all nodes' bounding box (families at set-up), or over the
+/// bulk of the nodes (contact pair lists of a deformed body, whose fragments may fly far).
+enum class Binning { WholeBox, Bulk };
+
+/// All pairs closer than `horizon` at positions x, by cell binning: O(N). Row order is
+/// deterministic (cells in fixed order, nodes sorted within a cell) for a given binning.
+BondList build_bond_list(const VectorField& x, double horizon, Binning binning = Binning::WholeBox);
 
 }  // namespace pdimpact

@@ -33,6 +33,8 @@ class H5File {
   void read_rows(const std::string& name, hid_t type, void* data, hsize_t rows, hsize_t cols,
                  hsize_t first, hsize_t count) const;
   double read_attribute(const std::string& name) const;
+  /// The number of rows of a dataset.
+  hsize_t rows(const std::string& name) const;
   bool has_attribute(const std::string& name) const;
   /// Closes the file, reporting a failure (the destructor cannot).
   void close();
