@@ -2,6 +2,7 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <optional>
@@ -132,6 +133,12 @@ RunSummary Simulation::run(std::ostream& log) {
   timers_.reset();
   Progress progress(log, total_steps_, output_.progress_interval,
                     shot_ && output_.stop_when_decided);
+  std::function<std::string()> impactor_speed;  // for the progress lines of a shot
+  if (shot_) {
+    impactor_speed = [&] {
+      return "impactor " + units::format(shot_->residual_velocity(*impactor_), units::kVelocity);
+    };
+  }
   // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
   // With more snapshots than steps, one per step. With a Snapshot Interval h, snapshot k is due
   // at step round(k h / dt), however long the run goes, and the last step gets one too.
@@ -188,13 +195,7 @@ RunSummary Simulation::run(std::ostream& log) {
       snapshot();
       snapshot_step = step_;
     }
-    if (shot_) {
-      progress.update(step_, time_, last, [&] {
-        return "impactor " + units::format(shot_->residual_velocity(*impactor_), units::kVelocity);
-      });
-    } else {
-      progress.update(step_, time_, last);
-    }
+    progress.update(step_, time_, last, impactor_speed);
   }
   if (shot_ && outcome == Outcome::Undecided) {
     log << "warning: the shot is undecided at t = " << units::format(time_, units::kTime) << " ("
