@@ -45,10 +45,14 @@ const char* kUsage =
     "                   the deck)\n"
     "Threads: OMP_NUM_THREADS (or --kokkos-threads=N).\n";
 
+/// The shell command that runs the plot script (scripts/plot_v50.py) on a run or series.
+std::string plot_script_command(const std::string& dir) {
+  return std::string(PDIMPACT_PYTHON) + " " + PDIMPACT_PLOT_V50 + " '" + dir + "'";
+}
+
 /// Plots of a V50 series with the post-processing script, when Python with matplotlib is there.
 int plot_ballistic_limit(const std::string& dir) {
-  const std::string command =
-      std::string(PDIMPACT_PYTHON) + " " + PDIMPACT_PLOT_V50 + " '" + dir + "'";
+  const std::string command = plot_script_command(dir);
   if (std::system(command.c_str()) != 0) {
     std::cerr << "note: plots not made (" << command << " failed); the tables are complete\n";
   }
@@ -61,8 +65,7 @@ int plot_command(int argc, char* argv[]) {
     std::cerr << "pdimpact plot: give the directory of a run or of a v50 series\n" << kUsage;
     return 2;
   }
-  std::string command =
-      std::string(PDIMPACT_PYTHON) + " " + PDIMPACT_PLOT_V50 + " '" + argv[2] + "'";
+  std::string command = plot_script_command(argv[2]);
   for (int a = 3; a < argc; ++a) {
     const bool units = !std::strcmp(argv[a], "--units") && a + 1 < argc &&
                        (!std::strcmp(argv[a + 1], "us") || !std::strcmp(argv[a + 1], "si"));
