@@ -417,7 +417,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     model.has_hourglass = std::any_of(c.begin(), c.end(), [](double v) { return v > 0; });
     model.fit_length = horizon;
     model.fit = Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace>("pdimpact::lamina_fit", n);
-    model.fit_normal_gradient = Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace>(
+    model.fit_normal_gradient = Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace>(
         "pdimpact::lamina_fit_normal_gradient", n);
     model.fit_factor =
         Kokkos::View<double* [17], Kokkos::LayoutRight, MemSpace>("pdimpact::lamina_fit_factor", n);
@@ -455,7 +455,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
   model.frame_before =
-      Kokkos::View<double* [7], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_before", n);
+      Kokkos::View<double* [8], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_before", n);
   std::vector<std::int64_t> slot(n + 1, 0);
   for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
   model.interply_slot = to_device(slot, "pdimpact::lamina_interply_slot");
@@ -493,7 +493,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     }
     Kokkos::deep_copy(model.interply_toughness, host);
   }
-  model.pair_result = Kokkos::View<double* [10], Kokkos::LayoutRight, MemSpace>(
+  model.pair_result = Kokkos::View<double* [11], Kokkos::LayoutRight, MemSpace>(
       "pdimpact::lamina_pair_result", pairs);
   model.pair_broken = FlagField("pdimpact::lamina_pair_broken", pairs);
   model.owned = n;

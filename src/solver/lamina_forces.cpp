@@ -11,9 +11,9 @@
 namespace pdimpact {
 namespace {
 
-/// Slot of a pair's damage after pass 2a in LaminaModel::pair_result (after force and frame
-/// derivatives).
-constexpr int kPairDamage = 9;
+/// Slots of LaminaModel::pair_result after pass 2a (after force and frame derivatives): the
+/// pair's damage, and its shear energy (gated; 0 for a broken pair) for the gates' derivatives.
+constexpr int kPairDamage = 9, kPairShearEnergy = 10;
 /// The broken flag of an in-layer bond pass 3 has just broken, until account_breakage counts it.
 constexpr std::uint8_t kBreaking = 2;
 /// Slots of LaminaModel::fit_factor after the factor: tr(M) and the key (1 + intact bonds).
@@ -42,10 +42,28 @@ struct LaminaView {
   KOKKOS_FORCEINLINE_FUNCTION static double frame_weight(std::uint8_t broken, double v) {
     return broken ? layer_frame::kBrokenBondWeight * v : v;
   }
+  /// The gate of node i's frame (layer_frame::gate: 0 folded flat, 1 for a strip's constant
+  /// frame) and its slope dphi/dq.
+  KOKKOS_INLINE_FUNCTION double frame_gate(int i, double& slope) const {
+    slope = 0;
+    if (m.layer(i, layer_frame::kFaces) == layer_frame::kFolded) return 0;
+    const double* rec = &m.layer(i, 0);
+    return rec[layer_frame::kInvC] > 0 ? layer_frame::gate(layer_frame::quality(rec), slope) : 1.0;
+  }
+  /// The gate now, or with `before` as it was before this step's breaks.
+  KOKKOS_INLINE_FUNCTION double frame_gate(int i, bool before = false) const {
+    double slope;
+    return before ? m.frame_before(i, 7) : frame_gate(i, slope);
+  }
+  /// The zero-energy-mode control's modulus of node i, gated by its frame.
+  KOKKOS_INLINE_FUNCTION double control_modulus(int i) const {
+    return m.hourglass(i) > 0 ? frame_gate(i) * m.hourglass(i) : 0.0;
+  }
 
   /// Pass 1 for node i: theta_i, the dilatation's force scale 2 k_i theta_i / m_i, and where
   /// the node has interply bonds its layer frame from the in-layer gradient F = (sum Y (x) p w)(sum
-  /// p (x) p w)^-1, p the bond in the layer's plane coordinates, w its frame weight.
+  /// p (x) p w)^-1, p the bond in the layer's plane coordinates, w its frame weight, and the
+  /// frame's state (layer_frame.hpp).
   KOKKOS_INLINE_FUNCTION void kinematics(int i) const {
     const double* __restrict xp = x.data();
     const double* __restrict yp = y.data();
@@ -91,9 +109,12 @@ struct LaminaView {
 
     const double nx[3] = {nx0, nx1, nx2}, ny[3] = {ny0, ny1, ny2};
     double rec[layer_frame::kSlots];
-    layer_frame::node_frame(kxx, kxy, kyy, nx, ny, rec);
+    const bool defined = layer_frame::node_frame(kxx, kxy, kyy, nx, ny, rec);
     for (int q = 0; q < layer_frame::kSlots; ++q) m.layer(i, q) = rec[q];
-    m.layer(i, layer_frame::kFaces) = intact ? 1.0 : 0.0;
+    m.layer(i, layer_frame::kFaces) =
+        !defined && layer_frame::spans(kxx, kxy, kyy)
+            ? layer_frame::kFolded
+            : (intact ? layer_frame::kHoldsFaces : layer_frame::kHoldsFrame);
   }
 
   /// The basis P(p) of node i's in-layer bond to j (layer_fit.hpp), and its deformed vector Y.
@@ -119,7 +140,12 @@ struct LaminaView {
   /// sum w P_k Y). Broken means broken before this step, as for the frames: pass 3 breaks
   /// bonds after the fit. The moments' factor is kept (fit_factor) while the intact set is.
   KOKKOS_INLINE_FUNCTION void quadratic_fit(int i) const {
-    if (!(m.hourglass(i) > 0)) return;
+    double slope;
+    const double gate = m.hourglass(i) > 0 ? frame_gate(i, slope) : 0.0;
+    if (!(gate > 0)) {  // no control, or its frame folded: no derivatives either
+      for (int d = 0; d < 4; ++d) m.fit_normal_gradient(i, d) = 0;
+      return;
+    }
     double intact = 1;  // 1 + the intact bonds: the key of the cached factor
     for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) intact += !m.bonds.broken(b);
     double* cache = &m.fit_factor(i, 0);
@@ -148,13 +174,16 @@ struct LaminaView {
       cache[kFitCount] = intact;
     }
     layer_fit::solve(cache, cache[kFitTrace], q, &m.reference_fit(i, 0), a);
-    const double scale = volume(i) * m.hourglass(i);
+    const double scale = volume(i) * gate * m.hourglass(i);
     for (int d = 0; d < 3; ++d) {
       double g = zy[d];
       for (int k = 0; k < layer_fit::kTerms; ++k) g -= a[k] * py[k][d];
       m.fit_normal_gradient(i, d) = scale * g;
     }
     for (int k = 0; k < layer_fit::kTerms; ++k) m.fit(i, k) = a[k];
+    // dE/dq = V_i W_i dphi/dq (W_i the ungated energy density), only where the gate is closing.
+    m.fit_normal_gradient(i, 3) =
+        slope != 0 ? volume(i) * 0.5 * m.hourglass(i) * control_sum(i, false) * slope : 0.0;
   }
 
   /// Pass 3b for node i (zero-energy-mode control), added to `force`: sum over its intact
@@ -163,7 +192,7 @@ struct LaminaView {
   /// of dE/dn come with the interply shear's). Bonds pass 3 has just marked kBreaking were in
   /// this step's fits and still count.
   KOKKOS_INLINE_FUNCTION void hourglass_forces(int i, const VectorField& force) const {
-    const double ci = m.hourglass(i);
+    const double ci = control_modulus(i);
     double ni[3], f[3] = {0, 0, 0};
     layer_normal(i, ni);
     for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
@@ -178,16 +207,21 @@ struct LaminaView {
       const double r_ji =
           layer_fit::residual(&m.fit(j, 0), P, -layer_frame::dot3(nj, Y) - m.fit_reference(b, 1));
       const double w = volume(j) * m.bonds.inv_length(b), a = w * ci * r_ij,
-                   c = w * m.hourglass(j) * r_ji;
+                   c = w * control_modulus(j) * r_ji;
       for (int d = 0; d < 3; ++d) f[d] += a * ni[d] - c * nj[d];
     }
     for (int d = 0; d < 3; ++d) force(i, d) += f[d];
   }
 
-  /// The control's energy density of node i [J/m^3]: c_i / 2 (sum w r^2 + lambda |a - a_0|^2),
-  /// with the bonds pass 3 has just broken where `with_breaking` (as this step's fit has them).
+  /// The control's energy density of node i [J/m^3]: c_i phi_i / 2 (sum w r^2 + lambda |a -
+  /// a_0|^2), with the bonds pass 3 has just broken where `with_breaking` (as this step's fit
+  /// has them).
   KOKKOS_INLINE_FUNCTION double hourglass_energy(int i, bool with_breaking = false) const {
-    if (!(m.hourglass(i) > 0)) return 0;
+    const double c = control_modulus(i);
+    return c > 0 ? 0.5 * c * control_sum(i, with_breaking) : 0.0;
+  }
+  /// sum w r^2 + lambda |a - a_0|^2 of node i's fit (m.fit).
+  KOKKOS_INLINE_FUNCTION double control_sum(int i, bool with_breaking) const {
     const double* a = &m.fit(i, 0);
     double n[3], sum = 0, trace = 0;
     layer_normal(i, n);
@@ -201,8 +235,7 @@ struct LaminaView {
       sum += w * r * r;
       for (int k = 0; k < layer_fit::kTerms; ++k) trace += w * P[k] * P[k];
     }
-    return 0.5 * m.hourglass(i) *
-           (sum + layer_fit::regularisation_energy(a, &m.reference_fit(i, 0), trace));
+    return sum + layer_fit::regularisation_energy(a, &m.reference_fit(i, 0), trace);
   }
 
   /// Shear micromodulus tensor (x-y block) of node i: c13 a a^T + c23 b b^T.
@@ -226,7 +259,8 @@ struct LaminaView {
     return before ? m.frame_before(i, 6) : m.layer(i, layer_frame::kFaces);
   }
   KOKKOS_INLINE_FUNCTION bool frame_changed(int i) const {
-    bool changed = m.frame_before(i, 6) != m.layer(i, layer_frame::kFaces);
+    bool changed = m.frame_before(i, 6) != m.layer(i, layer_frame::kFaces) ||
+                   m.frame_before(i, 7) != frame_gate(i);
     for (int d = 0; d < 3; ++d) {
       changed |= m.frame_before(i, d) != m.layer(i, layer_frame::kT + d);
       changed |= m.frame_before(i, 3 + d) != m.layer(i, layer_frame::kN + d);
@@ -240,15 +274,17 @@ struct LaminaView {
     double ti[3], ni[3], tj[3], nj[3];
     frame_vectors(i, before, ti, ni);
     frame_vectors(j, before, tj, nj);
-    return layer_frame::pair_frame(ti, ni, tj, nj);
+    layer_frame::PairFrame p = layer_frame::pair_frame(ti, ni, tj, nj);
+    p.shear = frame_gate(i, before) * frame_gate(j, before);
+    return p;
   }
 
   /// Interply shear of bond b = i -> j in the pair frame R = [u, w, n]: the tangential stretch
   /// gamma, the u and w components of (R^T Y - R0^T xi) / |xi| (R0 the reference pair frame;
-  /// the n component is the normal response's), and tau = S gamma, S the mean of both nodes'
-  /// shear micromoduli (in-plane block). Where layers curve, R0^T xi is not quite along n: the
-  /// energy depends on R^T Y through its u and w components only, which keeps the frame
-  /// adjoints' dE/dn = 0.
+  /// the n component is the normal response's), and tau = phi_i phi_j S gamma, S the mean of
+  /// both nodes' shear micromoduli (in-plane block), phi the frames' gates. Where layers curve,
+  /// R0^T xi is not quite along n: the energy depends on R^T Y through its u and w components only,
+  /// which keeps the frame adjoints' dE/dn = 0.
   KOKKOS_FORCEINLINE_FUNCTION void interply_shear(int i, int j, int pair,
                                                   const layer_frame::PairFrame& p,
                                                   const double yy[3], double il, double gamma[3],
@@ -260,8 +296,9 @@ struct LaminaView {
     double si[4], sj[4];
     shear_tensor(i, si);
     shear_tensor(j, sj);
-    tau[0] = 0.5 * ((si[0] + sj[0]) * gamma[0] + (si[1] + sj[1]) * gamma[1]);
-    tau[1] = 0.5 * ((si[2] + sj[2]) * gamma[0] + (si[3] + sj[3]) * gamma[1]);
+    const double gated = 0.5 * p.shear;  // the frames' gates weight the shear energy
+    tau[0] = gated * ((si[0] + sj[0]) * gamma[0] + (si[1] + sj[1]) * gamma[1]);
+    tau[1] = gated * ((si[2] + sj[2]) * gamma[0] + (si[3] + sj[3]) * gamma[1]);
     tau[2] = 0;
   }
 
@@ -358,6 +395,7 @@ struct LaminaView {
     double* out = &m.pair_result(pair, 0);
     for (int k = 0; k < 9; ++k) out[k] = 0;
     out[kPairDamage] = 1;
+    out[kPairShearEnergy] = 0;
     if (!(faces_supported(lo, false) > 0 && faces_supported(hi, false) > 0)) return;
     double yy[3];
     for (int d = 0; d < 3; ++d) yy[d] = y(hi, d) - y(lo, d);
@@ -460,6 +498,7 @@ struct LaminaView {
     for (int k = 0; k < 9; ++k) out[k] = 0;
     const double before = m.interply_damage(b);  // the same at both copies
     out[kPairDamage] = before;
+    out[kPairShearEnergy] = 0;
     if (!(r > 0)) return 0;
     const double il = m.bonds.inv_length(b), eps = r * il - 1.0, inv_r = 1.0 / r;
     const layer_frame::PairFrame p = pair_frame(lo, hi);
@@ -490,6 +529,7 @@ struct LaminaView {
     const double axial = c * eps * (eps > 0 ? keep : 1.0), scale = axial * inv_r;
     tau[0] *= keep;
     tau[1] *= keep;
+    out[kPairShearEnergy] = (gamma[0] * tau[0] + gamma[1] * tau[1]) * bond_volumes;
     double gu[3], gw[3];
     for (int d = 0; d < 3; ++d) {
       out[d] = p.u[d] * tau[0] + p.w[d] * tau[1] + scale * yy[d];
@@ -554,7 +594,7 @@ struct LaminaView {
   /// them to dE/dF); copies each pair's damage to its bond copy and marks the copies of the
   /// bonds its neighbours broke in pass 2a.
   KOKKOS_INLINE_FUNCTION void interply_forces(int i, const VectorField& force) const {
-    double f[3] = {0, 0, 0}, gt[3] = {0, 0, 0}, gn[3] = {0, 0, 0};
+    double f[3] = {0, 0, 0}, gt[3] = {0, 0, 0}, gn[3] = {0, 0, 0}, shear_energy = 0;
     const double vi = volume(i);
     for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
       const int pair = pair_of(i, b);
@@ -567,14 +607,20 @@ struct LaminaView {
         gt[d] += m.pair_result(pair, 3 + d);
         gn[d] += m.pair_result(pair, 6 + d);
       }
+      shear_energy += m.pair_result(pair, kPairShearEnergy);
     }
     for (int d = 0; d < 3; ++d) force(i, d) = f[d];
+    // dE/dq: the pairs' gated shear energy phi_i phi_j E by phi_i, times dphi_i/dq.
+    double slope;
+    const double gate = frame_gate(i, slope);
+    double gq = slope != 0 ? shear_energy * slope / gate : 0.0;
     if (m.has_hourglass) {
       for (int d = 0; d < 3; ++d) gn[d] += m.fit_normal_gradient(i, d);
+      gq += m.fit_normal_gradient(i, 3);
     }
     double rec[layer_frame::kSlots], q[6];
     for (int k = 0; k < layer_frame::kSlots; ++k) rec[k] = m.layer(i, k);
-    layer_frame::node_frame_adjoint(rec, gt, gn, q);
+    layer_frame::node_frame_adjoint(rec, gt, gn, gq, q);
     for (int k = 0; k < 6; ++k) m.frame_stress(i, k) = q[k] / vi;
   }
 
@@ -803,6 +849,7 @@ void account_refit(const LaminaView& v, int count, const Halo& halo) {
             m.frame_before(i, 3 + d) = m.layer(i, layer_frame::kN + d);
           }
           m.frame_before(i, 6) = m.layer(i, layer_frame::kFaces);
+          m.frame_before(i, 7) = v.frame_gate(i);
         });
   }
   Kokkos::parallel_for(

@@ -10,8 +10,15 @@
 //    (failure strains 1e-6): after 0.26 ms its interply pair vectors have turned with its layers
 //    (angle between the mean pair vector and the mean layer normal below 0.5 degree, against
 //    the ~30 degree turn).
+// 4. Frames folded towards flat are gated (layer_frame::gate): with the layers squeezed across
+//    to 0.2 of their width the frames' quality is about 0.38, inside the gate's ramp, and the
+//    forces (interply shear and control dominating: in-layer moduli 1e-3 of the real ones) are
+//    still the exact energy gradient; squeezed to 0.05 (quality 0.1, the gate closed) the
+//    block stores no interply shear energy however its layers slide.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -19,6 +26,7 @@
 #include "lamina_test_support.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
+#include "pdimpact/solver/layer_frame.hpp"
 
 namespace pdimpact {
 namespace {
@@ -191,6 +199,75 @@ TEST(DamagedFrames, SpinningPlateWithBrokenMatrixKeepsItsInterfaces) {
               turned, pair[0], pair[1], pair[2], off);
   EXPECT_GT(turned, 20.0);
   EXPECT_LT(off, 0.5);
+}
+
+/// A block whose in-layer moduli are 1e-3 of IM7/8552's (the interply shear and the control
+/// keep theirs) and which nothing breaks.
+Simulation soft_unbreakable_block() {
+  const std::string soft =
+      param("E11", "0.02205 Msi") + param("E22", "0.001355 Msi") + param("G12", "0.00068 Msi") +
+      param("E33", "0.001355 Msi") + param("Fiber Tension Failure Strain", "10", "double") +
+      param("Fiber Compression Failure Strain", "-0.999", "double") +
+      param("Matrix Tension Failure Strain", "10", "double") +
+      param("Matrix Compression Failure Strain", "-0.999", "double") +
+      param("Matrix Shear Failure Strain", "10", "double") +
+      param("Mode I Toughness", "1e9 in-lbf/in^2") + param("Mode II Toughness", "1e9 in-lbf/in^2");
+  return Simulation(block_deck(soft, "", param("Number of Steps", "1", "int")).deck());
+}
+
+/// Squeezes the layers across (y) to `width` of their width, slides them along x by `slide` z
+/// and waves them transversely, so that pairs shear and the control has residuals.
+void squeeze(const Simulation& sim, double width, double slide) {
+  test::deform(sim, [&](std::array<double, 3> p) {
+    return std::array<double, 3>{p[0] + slide * p[2], width * p[1],
+                                 p[2] + 2e-4 * std::sin(p[0] / 0.004) * std::cos(p[1] / 0.005)};
+  });
+}
+
+/// The lowest and highest gate over the nodes with frames.
+std::array<double, 2> gate_range(const LaminaModel& m) {
+  auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), m.layer);
+  std::array<double, 2> range = {1, 0};
+  for (std::size_t i = 0; i < layer.extent(0); ++i) {
+    if (!(layer(i, layer_frame::kInvC) > 0)) continue;
+    double slope;
+    const double g = layer_frame::gate(layer_frame::quality(&layer(i, 0)), slope);
+    range = {std::min(range[0], g), std::max(range[1], g)};
+  }
+  return range;
+}
+
+TEST(DamagedFrames, FoldingFramesAreGatedWithExactForces) {
+  Simulation sim = soft_unbreakable_block();
+  const LaminaModel& m = *sim.lamina();
+  squeeze(sim, 0.2, 0.05);
+  VectorField f("f", sim.nodes().count);
+  compute_lamina_forces(m, sim.nodes().x, sim.bond_data().y, sim.nodes().volume, f,
+                        sim.nodes().count);
+  ASSERT_EQ(broken_of_family(m, kInterplyBond) + broken_of_family(m, kFiberBond) +
+                broken_of_family(m, kMatrixBond),
+            0);
+  const auto range = gate_range(m);
+  std::printf("gates %.4f to %.4f\n", range[0], range[1]);
+  EXPECT_GT(range[0], 0.05);
+  EXPECT_LT(range[1], 0.95);
+  const int count = sim.nodes().count;
+  for (int node : {count / 2 + 5, count / 3, 0}) {
+    test::expect_force_is_energy_gradient(m, sim.nodes(), sim.bond_data().y, f, node);
+  }
+}
+
+TEST(DamagedFrames, FramesFoldedFlatCarryNoShear) {
+  Simulation sim = soft_unbreakable_block();
+  squeeze(sim, 0.05, 0);
+  const double still = energy(sim);
+  EXPECT_EQ(gate_range(*sim.lamina())[1], 0);
+  squeeze(sim, 0.05, 0.05);  // the interfaces slide by 5 % of the thickness
+  const double slid = energy(sim);
+  std::printf("energy squeezed %.6e J, and slid %.6e J\n", still, slid);
+  // Sliding only stretches the interply pairs (their normal response), by (1 + 0.05^2)^1/2:
+  // 1e-3 of the squeezed energy at most (measured with the gate open: 2x the energy).
+  EXPECT_NEAR(slid / still, 1, 1e-3);
 }
 
 }  // namespace

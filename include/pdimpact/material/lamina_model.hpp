@@ -41,12 +41,13 @@ struct LaminaModel {
   ScalarField mixed_mode_exponent;   // per node: eta of the Benzeggagh-Kenane rule
   // The zero-energy-mode control (solver/layer_fit.hpp): per node its modulus c_i [Pa m^-4]
   // (0: off, and for nodes without interply bonds, which have no frame), the fit's length h;
-  // scratch: each node's fit a (5) and its energy's derivative dE/dn along its layer normal [J].
+  // scratch: each node's fit a (5), its energy's derivative dE/dn along its layer normal [J]
+  // and dE/dq by its frame's quality q (layer_frame::gate) [J].
   ScalarField hourglass;
   double fit_length = 1;
   bool has_hourglass = false;
   Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace> fit;
-  Kokkos::View<double* [3], Kokkos::LayoutRight, MemSpace> fit_normal_gradient;
+  Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace> fit_normal_gradient;
   // Cache of each node's fit matrix (layer_fit::factor): its factor L (15), tr(M), and 1 + the
   // number of intact in-layer bonds it was made from (0: none yet). Bonds only break, so a
   // changed count is a changed set, and the factor is remade then.
@@ -69,12 +70,13 @@ struct LaminaModel {
   // the pair, and per pair the reference bond vector's (u, w, n') components in its pair frame
   // (layer_frame.hpp; from the lower node, so that the reference state has no shear however the
   // layers curve, and n' gives the crack faces' reference gap), its toughness G_Ic A and G_IIc A
-  // [J], the pass 2a results (force per V_i V_j, frame derivatives, damage) and a broken flag.
+  // [J], the pass 2a results (force per V_i V_j, frame derivatives, damage, the shear energy
+  // before the frames' gates [J]) and a broken flag.
   OffsetField interply_slot;
   IndexField interply_pair;
   VectorField interply_reference;
   PlaneField interply_toughness;
-  Kokkos::View<double* [10], Kokkos::LayoutRight, MemSpace> pair_result;
+  Kokkos::View<double* [11], Kokkos::LayoutRight, MemSpace> pair_result;
   FlagField pair_broken;
   // The interply pairs' effective strengths (after the cohesive law's limits), for `check` [Pa].
   double normal_strength_min = 0, normal_strength_max = 0;
@@ -92,9 +94,9 @@ struct LaminaModel {
   // support) and frame stress Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
   Kokkos::View<double* [18], Kokkos::LayoutRight, MemSpace> layer;
   Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_stress;
-  // Scratch: each node's t, n and crack faces' support before this step's breaks changed them
+  // Scratch: each node's t, n, frame state and gate before this step's breaks changed them
   // (the count of what the breaks released, lamina_forces.hpp).
-  Kokkos::View<double* [7], Kokkos::LayoutRight, MemSpace> frame_before;
+  Kokkos::View<double* [8], Kokkos::LayoutRight, MemSpace> frame_before;
 
   struct LayerReport {
     std::string region;

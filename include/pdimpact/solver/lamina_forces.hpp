@@ -5,10 +5,11 @@
 //      node's in-layer bonds ((sum Y (x) p w)(sum p (x) p w)^-1, p = the bond in the layer's
 //      plane coordinates: x-y for plates, x and arc length for hat stringers; w = V_j for
 //      intact bonds, 1e-6 V_j for broken ones, so that the frame is defined in any damage
-//      state);
+//      state) and the frame's gate phi_i by its quality (1 unless the layer is folded towards
+//      flat at the node; it weights the interply shear and the control that the frame carries);
 //   2, per interply pair (computed once by its lower node, then gathered by both ends; under MPI
 //      a pair with a ghost end is computed by the owned end, oriented from the lower global id):
-//      c_n eps e V_j  +  R_ij S gamma V_j, gamma the tangential stretch
+//      c_n eps e V_j  +  phi_i phi_j R_ij S gamma V_j, gamma the tangential stretch
 //      of the bond in the pair frame R_ij = [u, n x u, n] from the mean of both nodes' t and n
 //      (the same at both ends: equal and opposite forces; objective: it turns with a rigid
 //      rotation), S = (S_i + S_j) / 2 the shear micromoduli along / across each node's fibre;

@@ -13,10 +13,22 @@
 // they do not (a node whose matrix bonds all failed keeps only its collinear fibre bonds), the
 // broken bonds' neighbours still fix the missing direction: the frame keeps turning with the
 // material for any damage state. (A fixed fallback frame there would hold the layer normal in
-// space, and a rigid rotation would shear the interfaces.) The weights are constants between
-// breakage events, so the frame forces stay the exact energy gradient; they act on broken
-// bonds too, scaled by the interply shear (and, once pairs break, the crack-face contact) the
-// frame carries.
+// space, and a rigid rotation would shear the interfaces; with no frame at all there, a spinning
+// plate whose matrix bonds had all broken slid apart at its interfaces.) The weights are
+// constants between breakage events, so the frame forces stay the exact energy gradient; they
+// act on broken bonds too, scaled by the interply shear (and, once pairs break, the crack-face
+// contact) the frame carries.
+//
+// A frame can fold: a layer crushed or doubled over at a node leaves F nearly singular (|F e_y|
+// = 4e-4 at a node of the paper stringer panel with 8 of its 20 bonds intact, all within 0.3 % of
+// their length), and the frame's derivatives grow as 1/|F e_y|: there they flung nodes at
+// 4,500 m/s, 58 J from nothing in two steps. So what a frame carries (its pairs' interply shear
+// and its zero-energy-mode control) is weighted by a gate phi(q) of the frame's quality
+// q = 2 |F e_x x F e_y| / (|F e_x|^2 + |F e_y|^2): 1 for a rotation or an isotropic stretch, 0.9
+// at an in-plane shear of 0.5, 0 folded flat. phi is 1 above q = 0.5, 0 below 0.25 and a cubic
+// step between; the gated energies' forces include phi's derivative, so they stay the exact
+// energy gradient, and the frames' gains stay bounded (they grow as 1/q). (Crack faces are not
+// gated: they need all of both nodes' in-layer bonds intact.)
 //
 // The interply shear energy depends on the frames, so the exact force includes their
 // derivatives: the adjoints below carry dE/du, dE/dw of a pair back to dE/dt and dE/dn of its
@@ -28,9 +40,9 @@ namespace pdimpact::layer_frame {
 
 /// Per-node record (a row of LaminaModel::layer): t, n, F e_x, F e_y, 1/|F e_x|, 1/|c| and
 /// K^-1 (xx, xy, yy). A node whose F is undefined (its in-layer neighbours, broken or not, are
-/// collinear: a one-node-wide strip) gets t = e_x, n = e_z and zero lengths and K^-1: a constant
-/// frame, whose derivatives vanish. The kinematics add kFaces: 1 while none of the node's
-/// in-layer bonds is broken (its frame then holds its crack faces), else 0.
+/// collinear: a one-node-wide strip; or F folded flat) gets t = e_x, n = e_z and zero lengths
+/// and K^-1: a constant frame, whose derivatives vanish. The kinematics add the frame's state
+/// in kFaces (below).
 enum Slot : int { kT = 0, kN = 3, kFx = 6, kFy = 9, kInvFx = 12, kInvC = 13, kKinv = 14 };
 constexpr int kSlots = 17, kFaces = 17;  // LaminaModel::layer holds kSlots + 1
 
@@ -39,6 +51,11 @@ constexpr int kSlots = 17, kFaces = 17;  // LaminaModel::layer holds kSlots + 1
 /// smaller, so that K stays well conditioned where only broken bonds span a direction (K^-1 then
 /// amplifies round-off by ~1/weight: 1e-10 relative in F).
 constexpr double kBrokenBondWeight = 1e-6;
+
+/// The frame's state (slot kFaces): kHoldsFaces while all of the node's in-layer bonds are
+/// intact (its frame then holds its crack faces), kHoldsFrame once some are broken (or for a
+/// strip's constant frame), kFolded where F is folded flat (c = 0; the gate is then 0).
+constexpr double kHoldsFaces = 1, kHoldsFrame = 0, kFolded = -1;
 
 KOKKOS_INLINE_FUNCTION double dot3(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -54,14 +71,20 @@ KOKKOS_INLINE_FUNCTION void reject3(const double g[3], const double e[3], double
   for (int d = 0; d < 3; ++d) out[d] = (g[d] - ge * e[d]) * s;
 }
 
-/// Fills the node record from the sums K = sum xi xi^T V (x-y) and N = sum Y xi^T V.
-KOKKOS_INLINE_FUNCTION void node_frame(double kxx, double kxy, double kyy, const double nx[3],
+/// Whether the sums K = sum p p^T V of a node's bonds span the layer's plane.
+KOKKOS_INLINE_FUNCTION bool spans(double kxx, double kxy, double kyy) {
+  return kxx * kyy - kxy * kxy > 1e-12 * (kxx + kyy) * (kxx + kyy);
+}
+
+/// Fills the node record from the sums K = sum p p^T V (x-y) and N = sum Y p^T V; false where
+/// F is undefined (the constant frame).
+KOKKOS_INLINE_FUNCTION bool node_frame(double kxx, double kxy, double kyy, const double nx[3],
                                        const double ny[3], double rec[kSlots]) {
   for (int q = 0; q < kSlots; ++q) rec[q] = 0;
   rec[kT] = 1;
   rec[kN + 2] = 1;
+  if (!spans(kxx, kxy, kyy)) return false;
   const double det = kxx * kyy - kxy * kxy;
-  if (!(det > 1e-12 * (kxx + kyy) * (kxx + kyy))) return;
   const double ixx = kyy / det, ixy = -kxy / det, iyy = kxx / det;
   double fx[3], fy[3], c[3];
   for (int d = 0; d < 3; ++d) {
@@ -70,7 +93,7 @@ KOKKOS_INLINE_FUNCTION void node_frame(double kxx, double kxy, double kyy, const
   }
   cross3(fx, fy, c);
   const double lt = sqrt_(dot3(fx, fx)), lc = sqrt_(dot3(c, c));
-  if (!(lt > 0 && lc > 0)) return;
+  if (!(lt > 0 && lc > 0)) return false;
   for (int d = 0; d < 3; ++d) {
     rec[kT + d] = fx[d] / lt;
     rec[kN + d] = c[d] / lc;
@@ -82,12 +105,32 @@ KOKKOS_INLINE_FUNCTION void node_frame(double kxx, double kxy, double kyy, const
   rec[kKinv] = ixx;
   rec[kKinv + 1] = ixy;
   rec[kKinv + 2] = iyy;
+  return true;
+}
+
+/// The frame's quality q of a node record (0 for the constant frame).
+KOKKOS_INLINE_FUNCTION double quality(const double rec[kSlots]) {
+  if (!(rec[kInvC] > 0)) return 0;
+  const double s = dot3(rec + kFx, rec + kFx) + dot3(rec + kFy, rec + kFy);
+  return 2 / (rec[kInvC] * s);
+}
+constexpr double kGateClosed = 0.25, kGateOpen = 0.5;
+/// The gate phi(q) and its slope dphi/dq.
+KOKKOS_INLINE_FUNCTION double gate(double q, double& slope) {
+  const double s = (q - kGateClosed) / (kGateOpen - kGateClosed);
+  if (s <= 0 || s >= 1) {
+    slope = 0;
+    return s <= 0 ? 0.0 : 1.0;
+  }
+  slope = 6 * s * (1 - s) / (kGateOpen - kGateClosed);
+  return s * s * (3 - 2 * s);
 }
 
 struct PairFrame {
   double u[3], w[3], n[3];
   double nsum[3];       // n_i + n_j
   double inv_t, inv_m;  // 1/|t_i + t_j|, 1/|normal part of nsum|; 0 for a constant frame
+  double shear = 1;     // the gates' product phi_i phi_j: the share of interply shear carried
 };
 
 /// The pair frame from the two node records (pointers to their t, then n).
@@ -149,16 +192,30 @@ KOKKOS_INLINE_FUNCTION void pair_frame_adjoint(const PairFrame& p, const double 
   reject3(g_u, p.u, p.inv_t, gt);
 }
 
-/// From dE/dt and dE/dn of a node to Q = dE/dF K^-1 (3 x 2, row-major), the tensor whose
-/// contraction with a bond's xi gives the frame forces (zero for a constant frame).
+/// From dE/dt, dE/dn and dE/dq of a node to Q = dE/dF K^-1 (3 x 2, row-major), the tensor
+/// whose contraction with a bond's xi gives the frame forces (zero for a constant frame). With
+/// c = F e_x x F e_y and s = |F e_x|^2 + |F e_y|^2, q = 2 |c| / s has dq/dF e_x = 2 (F e_y x
+/// c / |c|) / s - 2 q F e_x / s and dq/dF e_y = 2 (c / |c| x F e_x) / s - 2 q F e_y / s.
 KOKKOS_INLINE_FUNCTION void node_frame_adjoint(const double rec[kSlots], const double gt[3],
-                                               const double gn[3], double q[6]) {
+                                               const double gn[3], double gq, double q[6]) {
   double g_fx[3], g_fy[3], g_c[3], t[3];
   reject3(gt, rec + kT, rec[kInvFx], g_fx);
   reject3(gn, rec + kN, rec[kInvC], g_c);
+  if (gq != 0 && rec[kInvC] > 0) {  // |c| grows along c / |c|: 2 gq / s of it
+    const double s = dot3(rec + kFx, rec + kFx) + dot3(rec + kFy, rec + kFy);
+    const double along = 2 * gq / s, shrink = along * quality(rec);
+    for (int d = 0; d < 3; ++d) g_c[d] += along * rec[kN + d];
+    for (int d = 0; d < 3; ++d) {
+      g_fx[d] -= shrink * rec[kFx + d];
+      g_fy[d] = -shrink * rec[kFy + d];
+    }
+  } else {
+    for (int d = 0; d < 3; ++d) g_fy[d] = 0;
+  }
   cross3(rec + kFy, g_c, t);  // c = fx x fy
   for (int d = 0; d < 3; ++d) g_fx[d] += t[d];
-  cross3(g_c, rec + kFx, g_fy);
+  cross3(g_c, rec + kFx, t);
+  for (int d = 0; d < 3; ++d) g_fy[d] += t[d];
   const double ixx = rec[kKinv], ixy = rec[kKinv + 1], iyy = rec[kKinv + 2];
   for (int d = 0; d < 3; ++d) {
     q[2 * d] = g_fx[d] * ixx + g_fy[d] * ixy;
