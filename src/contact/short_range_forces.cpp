@@ -157,6 +157,7 @@ void ShortRangeForces::rebuild() {
 
 void ShortRangeForces::add_forces(const VectorField& y, const VectorField& force) {
   const int n = owned_;
+  restored_energy_.reset();
   if (rebuilds_ == 0) position_ = VectorField("pdimpact::contact_position", n);
   const auto rows = std::make_pair(0, n);
   Kokkos::deep_copy(Kokkos::subview(position_, rows, Kokkos::ALL),
@@ -206,6 +207,7 @@ void ShortRangeForces::add_forces(const VectorField& y, const VectorField& force
 }
 
 double ShortRangeForces::energy() const {
+  if (restored_energy_) return *restored_energy_;
   if (rebuilds_ == 0) return 0;
   const auto offsets = pairs_.offsets;
   const auto partners = pairs_.neighbors;

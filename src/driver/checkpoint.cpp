@@ -39,6 +39,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
   }
   const double dissipation = viscous_dissipation();  // collective
   const double breakage = breakage_dissipation();    // collective
+  const double overlap = short_range_energy();       // collective
   output::write_atomically_together(path, [&](const std::string& temporary) {
     output::H5File file(temporary, output::H5File::Mode::Create, true);
     file.attribute("step", static_cast<double>(step_));
@@ -48,6 +49,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
     file.attribute("stored_bonds", static_cast<double>(global_stored_bonds_));
     file.attribute("viscous_dissipation", dissipation);
     file.attribute("breakage_dissipation", breakage);
+    file.attribute("short_range_energy", overlap);
     file.attribute("physics_fingerprint", static_cast<double>(physics_fingerprint_));
     for (int k = 0; k < 4; ++k) {
       file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
@@ -143,6 +145,10 @@ void Simulation::restore_checkpoint(const std::string& path) {
   if (lamina_) {
     Kokkos::deep_copy(lamina_->breakage_energy, 0.0);
     lamina_->breakage_energy_before = rank == 0 ? file.read_attribute("breakage_dissipation") : 0;
+  }
+  // The restart step's history row, before any force evaluation (older checkpoints lack it).
+  if (short_range_ && file.has_attribute("short_range_energy")) {
+    short_range_->restore_energy(rank == 0 ? file.read_attribute("short_range_energy") : 0);
   }
   if (step_ >= total_steps_) {
     throw RunError(path + " is at step " + std::to_string(step_) +

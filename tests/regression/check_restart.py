@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checkpoint and restart: an impact run (contact, short-range forces, fracture) stopped at a
 checkpoint and continued with `pdimpact run --restart` ends bitwise where the uninterrupted
-run ends, and their histories agree row by row after the checkpoint.
+run ends, and their histories agree row by row from the checkpoint on (the restart step's row
+too: its short-range energy and total).
 
 With --mpiexec, the run that writes the checkpoint uses 2 MPI ranks and the restart 1 rank:
 results do not depend on the ranks (compare_runs.py), so the restarted run still ends bitwise
@@ -69,6 +70,12 @@ def main():
             rows[name] = {r["step"]: r for r in csv.DictReader(f)}
     common = [s for s in rows["resumed"] if float(s) > 350]
     assert common, "no history after the checkpoint"
+    # The restart's first row (step 350, before any force evaluation) is the straight run's:
+    # the short-range energy comes from the checkpoint, so the total energy does not jump.
+    for col in ("total_energy_J", "short_range_energy_J"):
+        if col in rows["straight"]["350"]:
+            a, b = (float(rows[name]["350"][col]) for name in ("straight", "resumed"))
+            assert abs(a - b) <= 1e-12 * abs(a), ("350", col, a, b)
     for s in common:
         for col in ("broken_bonds", "impactor_vz_m_s") + (() if launcher else ("kinetic_energy_J",)):
             assert rows["straight"][s][col] == rows["resumed"][s][col], (s, col)

@@ -8,6 +8,8 @@
 // lattice spacing of a node's region (so a laminate's thin layers get a short distance):
 //   force density on i  = -c_ij (d_ij - r) / d_ij V_j e_ij,  c_ij = Stiffness Factor x bond c_ij,
 //   pair energy         =  c_ij (d_ij - r)^2 / (2 d_ij) V_i V_j.
+#include <optional>
+
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/input/deck.hpp"
@@ -44,8 +46,10 @@ class ShortRangeForces {
   /// Rebuilds the pair list when needed (collective), then adds the repulsion to the owned
   /// nodes' `force`.
   void add_forces(const VectorField& y, const VectorField& force);
-  /// This rank's share (owned nodes) of the energy of the overlaps at the last add_forces [J].
+  /// This rank's share (owned nodes) of the energy of the overlaps at the last add_forces [J],
+  /// or the share restore_energy gave since (a restart's, until its first step).
   double energy() const;
+  void restore_energy(double share) { restored_energy_ = share; }
   /// A bound on the stiffness the repulsion adds to a node, per unit volume (12 partners at
   /// once), for the stable time step; over all ranks.
   double stable_step_stiffness() const;
@@ -64,6 +68,7 @@ class ShortRangeForces {
   double max_spacing_ = 0;
   BondList pairs_;
   long rebuilds_ = 0;
+  std::optional<double> restored_energy_;
 };
 
 }  // namespace pdimpact
