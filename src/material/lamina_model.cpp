@@ -451,7 +451,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
   model.has_interply =
       std::any_of(family.begin(), family.end(), [](std::uint8_t f) { return f == kInterplyBond; });
-  model.layer = Kokkos::View<double* [18], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
+  model.layer = Kokkos::View<double* [20], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
   model.frame_before =

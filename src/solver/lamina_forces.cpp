@@ -42,13 +42,10 @@ struct LaminaView {
   KOKKOS_FORCEINLINE_FUNCTION static double frame_weight(std::uint8_t broken, double v) {
     return broken ? layer_frame::kBrokenBondWeight * v : v;
   }
-  /// The gate of node i's frame (layer_frame::gate: 0 folded flat, 1 for a strip's constant
-  /// frame) and its slope dphi/dq.
+  /// The gate of node i's frame (layer_frame::gate, set by pass 1) and its slope dphi/dq.
   KOKKOS_INLINE_FUNCTION double frame_gate(int i, double& slope) const {
-    slope = 0;
-    if (m.layer(i, layer_frame::kFaces) == layer_frame::kFolded) return 0;
-    const double* rec = &m.layer(i, 0);
-    return rec[layer_frame::kInvC] > 0 ? layer_frame::gate(layer_frame::quality(rec), slope) : 1.0;
+    slope = m.layer(i, layer_frame::kGateSlope);
+    return m.layer(i, layer_frame::kGate);
   }
   /// The gate now, or with `before` as it was before this step's breaks.
   KOKKOS_INLINE_FUNCTION double frame_gate(int i, bool before = false) const {
@@ -105,16 +102,25 @@ struct LaminaView {
     const double theta = mi > 0 ? 2.0 * dil / mi : 0.0;
     m.theta(i) = theta;
     m.dilatation_term(i) = mi > 0 ? 2.0 * m.dilatation(i) * theta / mi : 0.0;
-    if (mid == end) return;  // no interply bonds: the frame is never read
+    if (mid == end) {  // no interply bonds: the frame is never read (nor the control on)
+      m.layer(i, layer_frame::kGate) = 1;
+      m.layer(i, layer_frame::kGateSlope) = 0;
+      return;
+    }
 
     const double nx[3] = {nx0, nx1, nx2}, ny[3] = {ny0, ny1, ny2};
     double rec[layer_frame::kSlots];
     const bool defined = layer_frame::node_frame(kxx, kxy, kyy, nx, ny, rec);
     for (int q = 0; q < layer_frame::kSlots; ++q) m.layer(i, q) = rec[q];
+    const bool folded = !defined && layer_frame::spans(kxx, kxy, kyy);
     m.layer(i, layer_frame::kFaces) =
-        !defined && layer_frame::spans(kxx, kxy, kyy)
-            ? layer_frame::kFolded
-            : (intact ? layer_frame::kHoldsFaces : layer_frame::kHoldsFrame);
+        folded ? layer_frame::kFolded
+               : (intact ? layer_frame::kHoldsFaces : layer_frame::kHoldsFrame);
+    // The gate: 0 folded flat, 1 for a strip's constant frame (whose derivatives vanish).
+    double slope = 0;
+    m.layer(i, layer_frame::kGate) =
+        folded ? 0.0 : (defined ? layer_frame::gate(layer_frame::quality(rec), slope) : 1.0);
+    m.layer(i, layer_frame::kGateSlope) = slope;
   }
 
   /// The basis P(p) of node i's in-layer bond to j (layer_fit.hpp), and its deformed vector Y.

@@ -90,9 +90,10 @@ struct LaminaModel {
   double breakage_energy_before = 0;
   ScalarField theta;            // scratch: in-layer dilatation
   ScalarField dilatation_term;  // scratch: 2 k theta / m, the dilatation's bond force scale
-  // Scratch: each node's layer frame record (solver/layer_frame.hpp, with the crack faces'
-  // support) and frame stress Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame forces.
-  Kokkos::View<double* [18], Kokkos::LayoutRight, MemSpace> layer;
+  // Scratch: each node's layer frame record (solver/layer_frame.hpp, with its state, its gate
+  // and the gate's slope) and frame stress Q / V = dE/dF K^-1 / V (3 x 2, row-major) for the frame
+  // forces.
+  Kokkos::View<double* [20], Kokkos::LayoutRight, MemSpace> layer;
   Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace> frame_stress;
   // Scratch: each node's t, n, frame state and gate before this step's breaks changed them
   // (the count of what the breaks released, lamina_forces.hpp).

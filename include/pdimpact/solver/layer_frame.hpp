@@ -44,7 +44,8 @@ namespace pdimpact::layer_frame {
 /// and K^-1: a constant frame, whose derivatives vanish. The kinematics add the frame's state
 /// in kFaces (below).
 enum Slot : int { kT = 0, kN = 3, kFx = 6, kFy = 9, kInvFx = 12, kInvC = 13, kKinv = 14 };
-constexpr int kSlots = 17, kFaces = 17;  // LaminaModel::layer holds kSlots + 1
+/// LaminaModel::layer holds the record, the state (kFaces), the gate and its slope.
+constexpr int kSlots = 17, kFaces = 17, kGate = 18, kGateSlope = 19;
 
 /// Relative weight of a broken bond in its node's frame. Small, so that intact bonds decide the
 /// frame wherever they span the plane (a fragment's pull tilts it by ~1e-6 rad at most); not
