@@ -6,6 +6,7 @@ add_library(pdimpact_core
   input/xml_check.cpp
   input/deck_fingerprint.cpp
   input/deck_report.cpp
+  geometry/hat_noodle.cpp
   geometry/hat_profile.cpp
   geometry/region.cpp
   geometry/node_set.cpp
@@ -19,6 +20,7 @@ add_library(pdimpact_core
   material/laminate_definition.cpp
   material/lamina_calibration.cpp
   material/lamina_model.cpp
+  material/mixed_model.cpp
   solver/pmb_bond_force.cpp
   solver/lamina_forces.cpp
   solver/viscous_step.cpp

@@ -19,6 +19,7 @@ add_executable(pdimpact_unit_tests
   unit/test_short_range.cpp
   unit/test_lamina_model.cpp
   unit/test_hat_stringer.cpp
+  unit/test_mixed_deck.cpp
   unit/test_partition.cpp
   unit/test_crack_faces.cpp
   unit/test_damaged_frames.cpp
@@ -88,6 +89,10 @@ add_test(NAME cli_impact_outcomes_stringer
 add_test(NAME cli_threads_1_vs_2_impact
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_impact)
+add_test(NAME cli_threads_1_vs_2_stringer_noodle
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/threads_stringer --velocity "0 0 -800 ft/s")
 add_test(NAME cli_threads_1_vs_2_rate_term
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_rate
@@ -201,10 +206,15 @@ add_test(NAME mpi_checkpoint_2_ranks_restart_1
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_restart
           --mpiexec ${PDIMPACT_MPIEXEC_2})
+add_test(NAME mpi_checkpoint_2_ranks_restart_1_stringer_noodle
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/ranks_restart_stringer --mpiexec ${PDIMPACT_MPIEXEC_2}
+          --velocity "0 0 -800 ft/s")
 # Containers often forbid the ptrace-based single-copy transfers of Open MPI's shared-memory
 # transport ("Read -1, expected ..."): copy through shared buffers instead (tests only).
 set_tests_properties(mpi_1_vs_2_ranks_pmb mpi_1_vs_2_ranks_laminate_coupon
   mpi_1_vs_2_ranks_flat_panel_impact mpi_1_vs_2_ranks_stringer_impact
   mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_bad_launches mpi_v50_series_and_resume
   mpi_v50_ensemble_groups_and_resume mpi_full_disk_ends_every_rank mpi_checkpoint_2_ranks_restart_1
-  PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  mpi_checkpoint_2_ranks_restart_1_stringer_noodle PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")

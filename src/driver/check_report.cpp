@@ -110,25 +110,25 @@ void Simulation::print_check(std::ostream& os) const {
   // Over all ranks (collective); memory is this rank's.
   const int n = global_nodes_;
   const auto offsets = bonds_.offsets;
+  // A mixed deck's nodes have bonds in both lists.
+  const auto more = pmb_part_ ? pmb_part_->bonds.offsets : OffsetField();
+  const bool has_more = more.extent(0) > 0;
+  auto family = [=] KOKKOS_FUNCTION(int i) {
+    return static_cast<int>(offsets(i + 1) - offsets(i) + (has_more ? more(i + 1) - more(i) : 0));
+  };
   int min_bonds = 0, max_bonds = 0;
   Kokkos::parallel_reduce(
       "pdimpact::min_family", NodeRange(0, nodes_.owned),
-      KOKKOS_LAMBDA(int i, int& m) {
-        const int c = static_cast<int>(offsets(i + 1) - offsets(i));
-        m = c < m ? c : m;
-      },
+      KOKKOS_LAMBDA(int i, int& m) { m = family(i) < m ? family(i) : m; },
       Kokkos::Min<int>(min_bonds));
   Kokkos::parallel_reduce(
       "pdimpact::max_family", NodeRange(0, nodes_.owned),
-      KOKKOS_LAMBDA(int i, int& m) {
-        const int c = static_cast<int>(offsets(i + 1) - offsets(i));
-        m = c > m ? c : m;
-      },
+      KOKKOS_LAMBDA(int i, int& m) { m = family(i) > m ? family(i) : m; },
       Kokkos::Max<int>(max_bonds));
 
   min_bonds = comm::min(min_bonds);
   max_bonds = comm::max(max_bonds);
-  const std::int64_t stored = global_stored_bonds_;
+  const std::int64_t stored = global_stored_bonds_ + global_pmb_bonds_;
 
   os << std::setprecision(6);
   for (const auto& w : warnings_) os << "warning: " << w << "\n";
@@ -137,6 +137,11 @@ void Simulation::print_check(std::ostream& os) const {
      << "  nodes:                 " << n << "\n"
      << "  bonds:                 " << stored / 2 << " (" << stored
      << " stored, each at both ends)\n"
+     << (pmb_part_ ? "  PMB bonds:             " + std::to_string(global_pmb_bonds_ / 2) +
+                         " (mixed deck: every bond with a PMB end), of which " +
+                         std::to_string(pmb_part_->interface_bonds / 2) +
+                         " between PMB and laminate nodes\n"
+                   : std::string())
      << "  family size:           mean " << (n ? static_cast<double>(stored) / n : 0) << ", min "
      << min_bonds << ", max " << max_bonds << "\n"
      << "  grid spacing:          " << format(grid_spacing_, units::kLength) << "\n"
@@ -147,6 +152,10 @@ void Simulation::print_check(std::ostream& os) const {
     if (r.hat()) {
       os << r.counts[0] << " along x x " << r.profile.size() << " along the hat's profile x "
          << r.counts[2] << " nodes";
+    } else if (r.is_noodle()) {
+      os << r.counts[0] << " along x x " << r.noodle.points.size() / 2
+         << " per web foot x 2 nodes (the wedges of " << regions_[r.stringer].name << ", "
+         << format(r.noodle.area, {2, 0, 0}) << " each)";
     } else if (r.rotated()) {
       os << r.nodes_per_layer() << " x " << r.counts[2] << " nodes (lattice turned "
          << r.lattice_angle * 180 / 3.14159265358979323846 << " deg)";
@@ -158,6 +167,9 @@ void Simulation::print_check(std::ostream& os) const {
        << (r.laminate >= 0
                ? ", laminate " + laminates_[r.laminate].name + " of " + laminae_[r.material].name
                : ", material " + materials_[r.material].name)
+       << (r.laminate >= 0 && pmb_part_
+               ? ", interface material " + materials_[r.interface_material].name
+               : std::string())
        << "\n";
   }
   for (const auto& [name, cut] : filter_cuts_) {

@@ -15,6 +15,29 @@ namespace {
 const char* const kFields[] = {"displacement", "velocity", "position", "force"};
 constexpr int kImpactorValues = 11;  // position, velocity, force, contact energy, peak force
 
+/// This rank's even block of a bond list's broken flags in global order (`rows`: each local
+/// bond's global row).
+std::vector<std::uint8_t> broken_block(const FlagField& broken,
+                                       const std::vector<std::int64_t>& rows, std::int64_t global) {
+  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), broken);
+  const std::vector<double> flags(host.data(), host.data() + host.size());
+  const std::vector<double> collected = collect_rows(flags.data(), 1, rows, global);
+  return std::vector<std::uint8_t>(collected.begin(), collected.end());
+}
+
+/// The inverse: reads dataset `name` and sets each local bond's flag from its global row.
+void read_broken(output::H5File& file, const std::string& name, const FlagField& broken,
+                 const std::vector<std::int64_t>& rows, std::int64_t global) {
+  const RowBlock bonds = even_block(global, comm::rank(), comm::size());
+  std::vector<std::uint8_t> block(bonds.count);
+  file.read_rows(name, H5T_NATIVE_UINT8, block.data(), global, 1, bonds.first, bonds.count);
+  const std::vector<double> flags =
+      fetch_rows(std::vector<double>(block.begin(), block.end()), 1, global, rows);
+  auto host = Kokkos::create_mirror_view(broken);
+  for (std::size_t b = 0; b < flags.size(); ++b) host(b) = static_cast<std::uint8_t>(flags[b]);
+  Kokkos::deep_copy(broken, host);
+}
+
 }  // namespace
 
 void Simulation::write_checkpoint(const std::string& path) const {
@@ -26,11 +49,13 @@ void Simulation::write_checkpoint(const std::string& path) const {
   const VectorField fields[] = {u_, v_, y_, f_};
   std::vector<double> block[4];
   for (int k = 0; k < 4; ++k) block[k] = collect_nodes(fields[k], partition_, global_nodes_);
-  auto broken = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds_.broken);
-  const std::vector<double> flags(broken.data(), broken.data() + broken.size());
-  const std::vector<double> collected =
-      collect_rows(flags.data(), 1, partition_.global_bonds(), global_stored_bonds_);
-  const std::vector<std::uint8_t> broken_block(collected.begin(), collected.end());
+  const std::vector<std::uint8_t> broken =
+      broken_block(bonds_.broken, partition_.global_bonds(), global_stored_bonds_);
+  // A mixed deck's PMB bonds, in their own global order.
+  const RowBlock pmb_bonds = even_block(global_pmb_bonds_, rank, ranks);
+  const std::vector<std::uint8_t> pmb_broken =
+      pmb_part_ ? broken_block(pmb_part_->bonds.broken, pmb_bond_rows_, global_pmb_bonds_)
+                : std::vector<std::uint8_t>();
   // The interply cohesive damage, per stored bond (0 off the interply bonds).
   std::vector<double> damage_block;
   if (lamina_) {
@@ -55,8 +80,12 @@ void Simulation::write_checkpoint(const std::string& path) const {
       file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
                         nodes.first, nodes.count);
     }
-    file.dataset_rows("broken", H5T_NATIVE_UINT8, broken_block.data(), global_stored_bonds_, 1,
+    file.dataset_rows("broken", H5T_NATIVE_UINT8, broken.data(), global_stored_bonds_, 1,
                       bonds.first, bonds.count);
+    if (pmb_part_) {
+      file.dataset_rows("pmb_broken", H5T_NATIVE_UINT8, pmb_broken.data(), global_pmb_bonds_, 1,
+                        pmb_bonds.first, pmb_bonds.count);
+    }
     if (lamina_) {
       file.dataset_rows("interply_damage", H5T_NATIVE_DOUBLE, damage_block.data(),
                         global_stored_bonds_, 1, bonds.first, bonds.count);
@@ -107,15 +136,10 @@ void Simulation::restore_checkpoint(const std::string& path) {
     std::copy(rows.begin(), rows.end(), host.data());
     Kokkos::deep_copy(fields[k], host);
   }
-  std::vector<std::uint8_t> broken_block(bonds.count);
-  file.read_rows("broken", H5T_NATIVE_UINT8, broken_block.data(), global_stored_bonds_, 1,
-                 bonds.first, bonds.count);
-  const std::vector<double> flags =
-      fetch_rows(std::vector<double>(broken_block.begin(), broken_block.end()), 1,
-                 global_stored_bonds_, partition_.global_bonds());
-  auto broken = Kokkos::create_mirror_view(bonds_.broken);
-  for (std::size_t b = 0; b < flags.size(); ++b) broken(b) = static_cast<std::uint8_t>(flags[b]);
-  Kokkos::deep_copy(bonds_.broken, broken);
+  read_broken(file, "broken", bonds_.broken, partition_.global_bonds(), global_stored_bonds_);
+  if (pmb_part_) {
+    read_broken(file, "pmb_broken", pmb_part_->bonds.broken, pmb_bond_rows_, global_pmb_bonds_);
+  }
   if (lamina_) {
     std::vector<double> damage_block(bonds.count);
     file.read_rows("interply_damage", H5T_NATIVE_DOUBLE, damage_block.data(), global_stored_bonds_,

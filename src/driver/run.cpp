@@ -58,17 +58,23 @@ RunSummary Simulation::run(std::ostream& log) {
         dir + "/deck_as_run.xml",
         "<!-- " + file_ + " as run by pdimpact " + version() + " -->\n" + deck_xml_);
   }
-  output::MeshData mesh{global,
-                        block(nodes_.x),
-                        block(nodes_.volume),
-                        block(nodes_.material),
-                        block(nodes_.region),
-                        {},
-                        {}};
+  // Material ids: the laminae's, then (a mixed deck) the PMB materials' after them.
+  IndexField material = nodes_.material;
+  if (pmb_part_) {
+    material = IndexField("pdimpact::output_material", nodes_.count);
+    const auto from = nodes_.material, layer = nodes_.layer;
+    const int shift = static_cast<int>(laminae_.size());
+    Kokkos::parallel_for(
+        "pdimpact::output_material", NodeRange(0, nodes_.count),
+        KOKKOS_LAMBDA(int i) { material(i) = from(i) + (layer(i) < 0 ? shift : 0); });
+  }
+  output::MeshData mesh{
+      global, block(nodes_.x), block(nodes_.volume), block(material), block(nodes_.region), {}, {}};
   if (lamina_) {
     for (const auto& lamina : laminae_) mesh.material_names.push_back(lamina.name);
-  } else {
-    for (const auto& material : materials_) mesh.material_names.push_back(material.name);
+  }
+  if (!lamina_ || pmb_part_) {
+    for (const auto& m : materials_) mesh.material_names.push_back(m.name);
   }
   for (const auto& region : regions_) mesh.region_names.push_back(region.name);
   std::optional<SurfaceMesh> body;
@@ -90,7 +96,11 @@ RunSummary Simulation::run(std::ostream& log) {
         if (name == "velocity") data.push_back({name, 3, block(v_), "m/s"});
         if (name == "force") data.push_back({name, 3, block(f_), "N/m^3"});
         if (name == "damage") {
-          compute_damage(bond_data(), damage, n);
+          if (pmb_part_) {
+            compute_damage(bond_data(), pmb_data(), damage, n);
+          } else {
+            compute_damage(bond_data(), damage, n);
+          }
           data.push_back({name, 1, block(damage), "1"});
           if (lamina_) {
             compute_lamina_damage(*lamina_, family_damage, n);
@@ -115,9 +125,9 @@ RunSummary Simulation::run(std::ostream& log) {
     });
   };
 
-  log << "pdimpact run " << file_ << ": " << global << " nodes, " << global_stored_bonds_ / 2
-      << " bonds, " << total_steps_ << " steps of " << units::format(dt_, units::kTime)
-      << "; output in " << dir << "/";
+  log << "pdimpact run " << file_ << ": " << global << " nodes, "
+      << (global_stored_bonds_ + global_pmb_bonds_) / 2 << " bonds, " << total_steps_
+      << " steps of " << units::format(dt_, units::kTime) << "; output in " << dir << "/";
   if (comm::size() > 1) {
     log << " (" << comm::size() << " MPI ranks x " << ExecSpace().concurrency() << " threads)";
   }
@@ -234,7 +244,7 @@ RunSummary Simulation::run(std::ostream& log) {
        << "deck: " << file_ << " (as run, with all defaults and includes: deck_as_run.xml)\n"
        << "title: " << title_ << "\n"
        << "nodes: " << global << "\n"
-       << "bonds: " << global_stored_bonds_ / 2 << "\n"
+       << "bonds: " << (global_stored_bonds_ + global_pmb_bonds_) / 2 << "\n"
        << "ranks: " << comm::size() << "\n"
        << "threads: " << ExecSpace().concurrency() << "\n"
        << "time_step_s: " << dt_ << "\n"

@@ -75,7 +75,7 @@ Simulation::Simulation(const input::Deck& deck)
                                "with Shape = Laminate");
       }
     }
-    regions_.push_back(read_region(r, pmb_names, laminates_, grid_spacing_));
+    regions_.push_back(read_region(r, pmb_names, laminates_, regions_, grid_spacing_));
     note_adjusted_spacing(r, regions_.back());
     for (int d = 0; d < 3; ++d) {
       if (!(horizon_ > regions_.back().spacing[d])) {
@@ -92,9 +92,7 @@ Simulation::Simulation(const input::Deck& deck)
   note_horizon_beyond_body(disc);
   bool any_laminate = false, any_pmb = false;
   for (const auto& r : regions_) (r.laminate >= 0 ? any_laminate : any_pmb) = true;
-  if (any_laminate && any_pmb) {
-    regions.fail("", "PMB and Laminate regions in one deck are not supported yet");
-  }
+  if (any_laminate && any_pmb) resolve_interface_materials(regions, pmb_names);
   memory_estimate_ = estimate_memory(regions_, horizon_);
   memory_limit_ = memory_limit_bytes(disc.integer("Memory Limit MiB"));
   if (memory_limit_ > 0 && memory_estimate_.bytes > memory_limit_) {
@@ -112,8 +110,13 @@ Simulation::Simulation(const input::Deck& deck)
   read_bond_filters(root.sublist("Bond Filters"));
   if (any_laminate) {
     lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
+    if (any_pmb) pmb_part_ = build_pmb_part(nodes_, bonds_, materials_, regions_, horizon_);
     bonds_ = lamina_->bonds;
     properties_ = lamina_properties(nodes_, *lamina_, laminae_, regions_);
+    if (pmb_part_) {
+      merge_pmb_properties(properties_, *pmb_part_, nodes_);
+      fit_noodle_spacing();
+    }
   } else {
     properties_ = assign_properties(nodes_, bonds_, materials_, regions_, horizon_);
   }
@@ -144,6 +147,10 @@ Simulation::Simulation(const input::Deck& deck)
     const StrengthScatter scatter = read_strength_scatter(root.sublist("Strength Scatter"));
     if (lamina_) {
       scatter_failure_strains(*lamina_, nodes_.global_id, nodes_.count, scatter);
+      if (pmb_part_) {
+        scatter_critical_stretch(pmb_part_->constants.critical_stretch, nodes_.global_id,
+                                 nodes_.count, scatter);
+      }
     } else {
       scatter_critical_stretch(properties_.critical_stretch, nodes_.global_id, nodes_.count,
                                scatter);
@@ -291,10 +298,49 @@ Simulation::Simulation(const input::Deck& deck)
   }
 }
 
+void Simulation::resolve_interface_materials(const input::Section& regions,
+                                             const std::vector<std::string>& pmb_names) {
+  for (Region& r : regions_) {
+    if (r.laminate < 0 || r.interface_material >= 0) continue;
+    if (pmb_names.size() != 1) {
+      std::string names;
+      for (const auto& n : pmb_names) names += (names.empty() ? "'" : ", '") + n + "'";
+      regions.sublist(r.name).fail(
+          "Interface Material", "the deck bonds PMB regions to this laminate region and has " +
+                                    std::to_string(pmb_names.size()) + " PMB materials (" + names +
+                                    "): name the one whose constants the bonds between them take");
+    }
+    r.interface_material = 0;
+  }
+}
+
+void Simulation::fit_noodle_spacing() {
+  // A noodle node sits closer to the laminates' nodes than their lattice spacings; its spacing
+  // (the short-range contact distance's scale) must not exceed that, or the reference state
+  // would repel.
+  const auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes_.region);
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), pmb_part_->bonds.offsets);
+  const auto inv_length =
+      Kokkos::create_mirror_view_and_copy(HostSpace(), pmb_part_->bonds.inv_length);
+  std::vector<double> nearest(regions_.size(), 1e300);
+  for (int i = 0; i < nodes_.count; ++i) {
+    if (!regions_[region(i)].is_noodle()) continue;
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+      nearest[region(i)] = std::min(nearest[region(i)], 1 / inv_length(b));
+    }
+  }
+  for (std::size_t r = 0; r < regions_.size(); ++r) {
+    if (!regions_[r].is_noodle()) continue;
+    for (int d = 1; d < 3; ++d)
+      regions_[r].spacing[d] = std::min(regions_[r].spacing[d], nearest[r]);
+  }
+}
+
 void Simulation::note_adjusted_spacing(const input::Section& section, const Region& region) {
   // An extent within 1 % of a whole number of spacings is accepted with the lattice spacing
   // that fills it; say so where that is not the Grid Spacing. Through the thickness a Plate with
   // Layers and a laminate have their own spacing by design.
+  if (region.is_noodle()) return;  // its section's lattice is its own by design
   const bool own_thickness_spacing =
       region.laminate >= 0 || (section.text("Shape") == "Plate" && section.integer("Layers") > 0);
   for (int d = 0; d < (own_thickness_spacing ? 2 : 3); ++d) {
@@ -380,7 +426,10 @@ void Simulation::distribute() {
   global_nodes_ = nodes_.count;
   global_stored_bonds_ = bonds_.count();
   const int ranks = comm::size();
-  partition_ = make_partition(nodes_.x, bonds_, ranks, comm::rank());
+  if (pmb_part_) global_pmb_bonds_ = pmb_part_->bonds.count();
+  partition_ = make_partition(nodes_.x, bonds_, ranks, comm::rank(),
+                              pmb_part_ ? &pmb_part_->bonds : nullptr);
+  if (pmb_part_) pmb_bond_rows_ = owned_bond_rows(pmb_part_->bonds, partition_);
   // Ghost copies cost an exchange per step each: beyond a few per owned node the ranks would
   // mostly communicate.
   constexpr double kMostGhostsPerNode = 2.0;
@@ -409,6 +458,10 @@ void Simulation::distribute() {
     bonds_ = local_bonds(bonds_, partition_);
   }
   properties_ = local_properties(properties_, partition_);
+  if (pmb_part_) {
+    pmb_part_->bonds = local_bonds(pmb_part_->bonds, partition_, pmb_bond_rows_);
+    pmb_part_->constants = local_properties(pmb_part_->constants, partition_);
+  }
   for (auto& set : node_sets_) set = local_node_set(set, partition_);
 }
 
@@ -423,12 +476,24 @@ BondKernelData Simulation::bond_data() const {
                         bonds_.broken};
 }
 
+BondKernelData Simulation::pmb_data() const {
+  return BondKernelData{y_,
+                        nodes_.volume,
+                        pmb_part_->constants.stiffness,
+                        pmb_part_->constants.critical_stretch,
+                        pmb_part_->bonds.offsets,
+                        pmb_part_->bonds.neighbors,
+                        pmb_part_->bonds.inv_length,
+                        pmb_part_->bonds.broken};
+}
+
 void Simulation::compute_forces() {
   timers_.time("halo exchange", [&] { partition_.halo.exchange(y_); });
   timers_.time("bond forces", [&] {
     if (lamina_) {
       compute_lamina_forces(*lamina_, nodes_.x, y_, nodes_.volume, f_, nodes_.owned,
                             partition_.halo, y_previous_);
+      if (pmb_part_) add_bond_forces(pmb_data(), f_, nodes_.owned);
     } else {
       compute_bond_forces(bond_data(), f_, nodes_.owned);
     }
@@ -522,7 +587,8 @@ double Simulation::kinetic_energy() const {
 }
 
 std::int64_t Simulation::broken_bonds() const {
-  return comm::sum(broken_bond_copies(bond_data())) / 2;
+  const std::int64_t pmb = pmb_part_ ? broken_bond_copies(pmb_data()) : 0;
+  return comm::sum(broken_bond_copies(bond_data()) + pmb) / 2;
 }
 
 double Simulation::short_range_energy() const {
@@ -532,22 +598,31 @@ double Simulation::short_range_energy() const {
 double Simulation::stable_step(double node_spring, double extra_per_volume) const {
   const int n = nodes_.owned;
   if (lamina_) {
+    ScalarField pmb_stiffness;
+    if (pmb_part_) {
+      pmb_stiffness = ScalarField("pdimpact::pmb_node_stiffness", n);
+      compute_node_bond_stiffness(pmb_data(), pmb_stiffness, n);
+    }
     return comm::min(lamina_stable_time_step(*lamina_, properties_.density, nodes_.volume, n,
-                                             node_spring, extra_per_volume));
+                                             node_spring, extra_per_volume, pmb_stiffness));
   }
   return comm::min(pdimpact::stable_time_step(bond_data(), properties_.density, n, node_spring,
                                               extra_per_volume));
 }
 
 double Simulation::node_stiffness() const {
-  return comm::max(lamina_ ? lamina_max_node_stiffness(*lamina_, nodes_.volume, nodes_.owned)
-                           : max_node_stiffness(bond_data(), nodes_.owned));
+  const double pmb = pmb_part_ ? max_node_stiffness(pmb_data(), nodes_.owned) : 0.0;
+  return comm::max(
+      std::max(pmb, lamina_ ? lamina_max_node_stiffness(*lamina_, nodes_.volume, nodes_.owned)
+                            : max_node_stiffness(bond_data(), nodes_.owned)));
 }
 
 double Simulation::strain_energy() const {
   if (lamina_) {
+    const double pmb = pmb_part_ ? total_strain_energy(pmb_data(), nodes_.owned) : 0.0;
     return comm::sum(
-        lamina_strain_energy(*lamina_, nodes_.x, y_, nodes_.volume, nodes_.owned, partition_.halo));
+        lamina_strain_energy(*lamina_, nodes_.x, y_, nodes_.volume, nodes_.owned, partition_.halo) +
+        pmb);
   }
   return comm::sum(total_strain_energy(bond_data(), nodes_.owned));
 }
@@ -567,6 +642,10 @@ std::size_t Simulation::node_bytes() const {
   }
   bytes += (nodes_.material.span() + nodes_.region.span()) * sizeof(int);
   bytes += bonds_.offsets.span() * sizeof(std::int64_t);
+  if (pmb_part_) {
+    bytes += pmb_part_->bonds.offsets.span() * sizeof(std::int64_t) +
+             2 * pmb_part_->constants.stiffness.span() * sizeof(double);
+  }
   if (lamina_) {
     const LaminaModel& m = *lamina_;
     for (const auto& v : {m.dilatation, m.weighted_volume, m.shear13, m.shear23, m.fiber_cos,
@@ -586,6 +665,11 @@ std::size_t Simulation::bond_bytes() const {
   std::size_t bytes = bonds_.neighbors.span() * sizeof(int) +
                       bonds_.inv_length.span() * sizeof(double) +
                       bonds_.broken.span() * sizeof(std::uint8_t);
+  if (pmb_part_) {
+    const BondList& b = pmb_part_->bonds;
+    bytes += b.neighbors.span() * sizeof(int) + b.inv_length.span() * sizeof(double) +
+             b.broken.span() * sizeof(std::uint8_t);
+  }
   if (lamina_) {
     const LaminaModel& m = *lamina_;
     bytes += (m.micromodulus.span() + m.limit_tension.span() + m.limit_compression.span() +

@@ -34,8 +34,14 @@ input::SchemaPtr region_schema() {
       "A laminate plate in the x-y plane: grid spacing in plane, and through the thickness "
       "(z, top down) the laminate's sublaminates with `Layers Per Sublaminate` node layers each; "
       "each node carries its layer's fibre angle.");
+  const std::string interface_doc =
+      "PMB material (a sublist of Materials) whose constants this region's nodes take in bonds "
+      "to nodes of PMB regions (Box, Plate, Hat Noodle): each such bond is a PMB bond with the "
+      "mean of the PMB node's and this material's micromodulus and the smaller critical stretch. "
+      "Empty: the deck's only PMB material (a deck with several must name one)";
   in_plane(*laminate)
       .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
+      .text("Interface Material", interface_doc, "")
       .integer("Layers Per Sublaminate", "Node layers through each sublaminate (at most 100)", "1",
                between(1, 100))
       .real("Lattice Angle",
@@ -58,6 +64,7 @@ input::SchemaPtr region_schema() {
       .quantity("Length", kLength, "Extent along x; a whole number of grid spacings", "",
                 positive(), true)
       .text("Laminate", "Name of the laminate (a sublist of Laminates)", "", true)
+      .text("Interface Material", interface_doc, "")
       .integer("Layers Per Sublaminate", "Node layers through each sublaminate (at most 100)", "1",
                between(1, 100))
       .quantity("Width", kLength, "Flange tip to flange tip", "5.4 in", positive())
@@ -69,10 +76,29 @@ input::SchemaPtr region_schema() {
                 "1.2 in", positive())
       .quantity("Corner Radius", kLength, "Inner mould line radius of the four corners", "0.25 in",
                 non_negative());
+  auto noodle = std::make_shared<Schema>(
+      "The noodle (radius filler) of a Hat Stringer region given before it: at each web foot "
+      "the wedge between the rounded inner mould line and the skin's plane (bounded by the "
+      "flange's and the web's planes, corners taken sharp), along the stringer's length with "
+      "its spacing. A PMB region (Material: the resin); its bonds to the laminates are PMB "
+      "bonds by the laminates' Interface Material rule.");
+  noodle->text("Stringer", "Name of the Hat Stringer region whose web feet it fills", "", true)
+      .quantity("Section Spacing", kLength,
+                "Spacing of the square lattice that samples each wedge's section; its points "
+                "share the section's area, and a wedge holding no lattice point is one node at "
+                "its centroid. Empty: the Grid Spacing (the paper hat's 0.0037 in^2 wedge is "
+                "then one node column per web foot)",
+                "", positive());
   auto region = std::make_shared<Schema>("One block of nodes of one material.");
-  region->text("Material", "Name of the material (a sublist of Materials); Box and Plate only", "")
+  region
+      ->text("Material",
+             "Name of the material (a sublist of Materials); Box, Plate and Hat Noodle only", "")
       .variant("Shape", "Lattice generator",
-               {{"Box", box}, {"Plate", plate}, {"Laminate", laminate}, {"Hat Stringer", hat}},
+               {{"Box", box},
+                {"Plate", plate},
+                {"Laminate", laminate},
+                {"Hat Stringer", hat},
+                {"Hat Noodle", noodle}},
                "Box");
   return region;
 }
@@ -125,6 +151,7 @@ Region read_hat(const input::Section& s, Region& r, double thickness, double thi
   hat.crown_width = s.quantity("Crown Width", units::kLength);
   hat.corner_radius = s.quantity("Corner Radius", units::kLength);
   hat.thickness = thickness;
+  r.hat_dimensions = hat;
   try {
     r.profile = sample_hat_profile(hat, grid_spacing);
   } catch (const std::invalid_argument& e) {
@@ -149,10 +176,45 @@ Region read_hat(const input::Section& s, Region& r, double thickness, double thi
   return r;
 }
 
+/// The Hat Noodle part of read_region (r holds its material).
+Region read_noodle(const input::Section& s, Region& r, const std::vector<Region>& earlier,
+                   double grid_spacing) {
+  std::vector<std::string> names;
+  for (const auto& g : earlier) names.push_back(g.hat() ? g.name : std::string());
+  const std::string wanted = s.text("Stringer");
+  const auto it = std::find(names.begin(), names.end(), wanted);
+  if (wanted.empty() || it == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += n.empty() ? "" : (known.empty() ? "" : ", ") + n;
+    s.fail("Stringer", "'" + wanted + "' is not a Hat Stringer region given before this one" +
+                           (known.empty() ? " (the deck has none before it)"
+                                          : " (those given before: " + known + ")"));
+  }
+  r.stringer = static_cast<int>(it - names.begin());
+  const Region& hat = earlier[r.stringer];
+  const double h =
+      s.has("Section Spacing") ? s.quantity("Section Spacing", units::kLength) : grid_spacing;
+  try {
+    r.noodle = sample_hat_noodle(hat.hat_dimensions, h);
+  } catch (const std::invalid_argument& e) {
+    s.fail("Stringer", "region '" + hat.name + "': " + e.what());
+  }
+  const double centre = hat.lower[1] + 0.5 * hat.plate_size[1];
+  r.counts = {hat.counts[0], 0, 1};
+  const double per_wedge = static_cast<double>(r.noodle.points.size() / 2);
+  // A node's size across: the lattice's, or the section's for a wedge of one node.
+  const double across = per_wedge > 1 ? h : std::sqrt(r.noodle.area);
+  r.spacing = {hat.spacing[0], across, across};
+  r.lower = {hat.lower[0], centre - r.noodle.half_width, hat.lower[2]};
+  r.plate_size = {hat.plate_size[0], 2 * r.noodle.half_width};
+  return r;
+}
+
 }  // namespace
 
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
-                   const std::vector<LaminateDefinition>& laminates, double grid_spacing) {
+                   const std::vector<LaminateDefinition>& laminates,
+                   const std::vector<Region>& earlier, double grid_spacing) {
   Region r;
   r.name = s.name();
   const std::string shape = s.text("Shape");
@@ -165,6 +227,9 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
     const LaminateDefinition& l = laminates[r.laminate];
     r.material = l.material;
     r.layer_mix = l.mix;
+    if (!s.text("Interface Material").empty()) {
+      r.interface_material = s.resolve("Interface Material", material_names, "material");
+    }
     const int per = s.integer("Layers Per Sublaminate");
     double thickness = 0;
     for (const auto& sub : l.sublaminates) {
@@ -198,6 +263,7 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
   if (s.text("Material").empty())
     s.fail("Material", "missing required parameter (string): the region's material");
   r.material = s.resolve("Material", material_names, "material");
+  if (shape == "Hat Noodle") return read_noodle(s, r, earlier, grid_spacing);
   std::array<double, 3> extent{};
   std::array<double, 3> lower{};
   if (shape == "Box") {
@@ -229,6 +295,7 @@ Region read_region(const input::Section& s, const std::vector<std::string>& mate
 Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file) {
   for (std::size_t a = 0; a < regions.size(); ++a) {
     for (std::size_t b = a + 1; b < regions.size(); ++b) {
+      if (regions[b].stringer == static_cast<int>(a)) continue;  // a noodle in its hat's corners
       bool overlap = true;
       for (int d = 0; d < 3; ++d) {
         const double lo = std::max(regions[a].lower[d], regions[b].lower[d]);
@@ -290,6 +357,18 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
         ++n;
       };
       auto place = [&](double px, double py) { place_at(px, py, z, cell_volume, px, py); };
+      if (g.is_noodle()) {
+        const double centre = g.lower[1] + 0.5 * g.plate_size[1];
+        const double share =
+            g.noodle.area / static_cast<double>(g.noodle.points.size() / 2) * g.spacing[0];
+        for (const auto& p : g.noodle.points) {
+          for (int i = 0; i < g.counts[0]; ++i) {
+            const double px = g.lower[0] + (i + 0.5) * g.spacing[0];
+            place_at(px, centre + p[0], g.lower[2] + p[1], share, px, centre + p[0]);
+          }
+        }
+        continue;
+      }
       if (g.hat()) {
         // Layer k's offset from the inner mould line along the normal n = x cross t; a cell's
         // width along the profile scales by 1 - curvature x offset.

@@ -150,8 +150,10 @@ NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
   auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.region);
   std::vector<double> density(n), stiffness(n), stretch(n, std::numeric_limits<double>::infinity());
   for (int i = 0; i < n; ++i) {
-    density[i] = laminae[regions[region(i)].material].density;
     stiffness[i] = 0;
+    density[i] = 0;
+    if (regions[region(i)].laminate < 0) continue;  // a PMB node of a mixed deck
+    density[i] = laminae[regions[region(i)].material].density;
     for (const auto& report : model.calibrations) {
       if (report.region == regions[region(i)].name && report.calibration.constants.matrix0 > 0) {
         stiffness[i] = report.calibration.constants.matrix0;

@@ -1,6 +1,7 @@
 #include "pdimpact/material/pmb_properties.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace pdimpact {
 
@@ -28,6 +29,15 @@ double lattice_family_moment(const std::array<double, 3>& h, double horizon) {
 NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
                                  const std::vector<PmbMaterial>& materials,
                                  const std::vector<Region>& regions, double horizon) {
+  const auto material = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.material);
+  return assign_properties(nodes, bonds, materials, regions, horizon,
+                           std::vector<int>(material.data(), material.data() + nodes.count));
+}
+
+NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
+                                 const std::vector<PmbMaterial>& materials,
+                                 const std::vector<Region>& regions, double horizon,
+                                 const std::vector<int>& material_of) {
   const int n = nodes.count;
   NodeProperties p;
   p.density = ScalarField("pdimpact::density", n);
@@ -52,7 +62,6 @@ NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
   auto stiffness = Kokkos::create_mirror_view(p.stiffness);
   auto stretch = Kokkos::create_mirror_view(p.critical_stretch);
   auto h_moment = Kokkos::create_mirror_view_and_copy(HostSpace(), moment);
-  auto h_material = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.material);
   auto h_region = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.region);
   const double continuum = continuum_family_moment(horizon);
   std::vector<double> lattice_factor(regions.size());
@@ -60,7 +69,13 @@ NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
     lattice_factor[r] = continuum / lattice_family_moment(regions[r].spacing, horizon);
   }
   for (int i = 0; i < n; ++i) {
-    const PmbMaterial& m = materials[h_material(i)];
+    if (material_of[i] < 0) {  // no PMB constants: bonds never reach this node
+      density(i) = 0;
+      stiffness(i) = 0;
+      stretch(i) = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const PmbMaterial& m = materials[material_of[i]];
     double factor = 1.0;
     if (m.micromodulus == Micromodulus::Lattice) factor = lattice_factor[h_region(i)];
     if (m.micromodulus == Micromodulus::NodeFamily && h_moment(i) > 0)

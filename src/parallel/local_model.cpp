@@ -42,9 +42,8 @@ Nodes local_nodes(const Nodes& nodes, const Partition& p) {
   return local;
 }
 
-namespace {
-
-/// The owned nodes' bonds (`bond_of`: p.global_bonds()) with partners renumbered to local rows.
+/// The owned nodes' bonds (`bond_of`: their rows in `bonds`) with partners renumbered to local
+/// rows.
 BondList local_bonds(const BondList& bonds, const Partition& p,
                      const std::vector<std::int64_t>& bond_of) {
   const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
@@ -67,8 +66,6 @@ BondList local_bonds(const BondList& bonds, const Partition& p,
   local.broken = take_rows(bonds.broken, bond_of);
   return local;
 }
-
-}  // namespace
 
 BondList local_bonds(const BondList& bonds, const Partition& p) {
   return local_bonds(bonds, p, p.global_bonds());

@@ -15,7 +15,18 @@ std::vector<std::int64_t> Partition::global_bonds() const {
   return bonds;
 }
 
-Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank) {
+std::vector<std::int64_t> owned_bond_rows(const BondList& bonds, const Partition& p) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
+  std::vector<std::int64_t> rows;
+  for (int i = 0; i < p.owned; ++i) {
+    const int g = p.local_to_global[i];
+    for (auto b = offsets(g); b < offsets(g + 1); ++b) rows.push_back(b);
+  }
+  return rows;
+}
+
+Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank,
+                         const BondList* also) {
   const int n = static_cast<int>(x.extent(0));
   const std::vector<int> owner = ranks > 1 ? bisect_nodes(x, ranks) : std::vector<int>(n, 0);
   const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
@@ -33,12 +44,19 @@ Partition make_partition(const VectorField& x, const BondList& bonds, int ranks,
   p.owned = p.local_count();
   // Ghosts: the owned nodes' bond partners owned elsewhere, by (owner, global id).
   std::vector<std::pair<int, int>> ghosts;
-  for (int k = 0; k < p.owned; ++k) {
-    const int g = p.local_to_global[k];
-    for (auto b = offsets(g); b < offsets(g + 1); ++b) {
-      const int j = neighbors(b);
-      if (owner[j] != rank) ghosts.emplace_back(owner[j], j);
+  auto add_ghosts = [&](const auto& first, const auto& partner) {
+    for (int k = 0; k < p.owned; ++k) {
+      const int g = p.local_to_global[k];
+      for (auto b = first(g); b < first(g + 1); ++b) {
+        const int j = partner(b);
+        if (owner[j] != rank) ghosts.emplace_back(owner[j], j);
+      }
     }
+  };
+  add_ghosts(offsets, neighbors);
+  if (also) {
+    add_ghosts(Kokkos::create_mirror_view_and_copy(HostSpace(), also->offsets),
+               Kokkos::create_mirror_view_and_copy(HostSpace(), also->neighbors));
   }
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());

@@ -984,8 +984,9 @@ double lamina_strain_energy(const LaminaModel& model, const VectorField& x, cons
 
 double lamina_stable_time_step(const LaminaModel& model, const ScalarField& density,
                                const ScalarField& volume, int count, double node_spring,
-                               double extra_per_volume) {
+                               double extra_per_volume, const ScalarField& extra_per_node) {
   const LaminaModel m = model;
+  const bool has_extra = extra_per_node.extent(0) > 0;
   double dt = std::numeric_limits<double>::infinity();
   Kokkos::parallel_reduce(
       "pdimpact::lamina_stable_time_step", NodeRange(0, count),
@@ -1007,6 +1008,7 @@ double lamina_stable_time_step(const LaminaModel& model, const ScalarField& dens
         const double k = m.dilatation(i) < 0 ? -m.dilatation(i) : m.dilatation(i);
         if (mi > 0) sum += 8.0 * k * moment * moment / (mi * mi);
         sum += node_spring / volume(i) + extra_per_volume;
+        if (has_extra) sum += extra_per_node(i);
         if (sum > 0) {
           const double dt_i = sqrt_(2.0 * density(i) / sum);
           low = dt_i < low ? dt_i : low;

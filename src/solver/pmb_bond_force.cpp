@@ -5,7 +5,9 @@
 namespace pdimpact {
 namespace {
 
-/// Functor form (kokkos-kernels style) so the hot loop is one readable struct.
+/// Functor form (kokkos-kernels style) so the hot loop is one readable struct. `Accumulate`:
+/// add to the force (a mixed deck's PMB part after the lamina's) instead of writing it.
+template <bool Accumulate>
 struct BondForceKernel {
   BondKernelData m_data;
   VectorField m_force;
@@ -42,16 +44,28 @@ struct BondForceKernel {
       f1 += scale * e1;
       f2 += scale * e2;
     }
-    m_force(i, 0) = f0;
-    m_force(i, 1) = f1;
-    m_force(i, 2) = f2;
+    if (Accumulate) {
+      m_force(i, 0) += f0;
+      m_force(i, 1) += f1;
+      m_force(i, 2) += f2;
+    } else {
+      m_force(i, 0) = f0;
+      m_force(i, 1) = f1;
+      m_force(i, 2) = f2;
+    }
   }
 };
 
 }  // namespace
 
 void compute_bond_forces(const BondKernelData& data, const VectorField& force, int count) {
-  Kokkos::parallel_for("pdimpact::bond_forces", NodeRange(0, count), BondForceKernel{data, force});
+  Kokkos::parallel_for("pdimpact::bond_forces", NodeRange(0, count),
+                       BondForceKernel<false>{data, force});
+}
+
+void add_bond_forces(const BondKernelData& data, const VectorField& force, int count) {
+  Kokkos::parallel_for("pdimpact::add_bond_forces", NodeRange(0, count),
+                       BondForceKernel<true>{data, force});
 }
 
 void compute_strain_energy_density(const BondKernelData& d, const ScalarField& energy, int count) {
@@ -90,6 +104,31 @@ void compute_damage(const BondKernelData& d, const ScalarField& damage, int coun
         for (auto b = begin; b < end; ++b) broken += d.broken(b);
         damage(i) =
             end > begin ? static_cast<double>(broken) / static_cast<double>(end - begin) : 0.0;
+      });
+}
+
+void compute_damage(const BondKernelData& a, const BondKernelData& b, const ScalarField& damage,
+                    int count) {
+  Kokkos::parallel_for(
+      "pdimpact::damage_of_two", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        int broken = 0;
+        for (auto k = a.offsets(i); k < a.offsets(i + 1); ++k) broken += a.broken(k);
+        for (auto k = b.offsets(i); k < b.offsets(i + 1); ++k) broken += b.broken(k);
+        const auto total = (a.offsets(i + 1) - a.offsets(i)) + (b.offsets(i + 1) - b.offsets(i));
+        damage(i) = total > 0 ? static_cast<double>(broken) / static_cast<double>(total) : 0.0;
+      });
+}
+
+void compute_node_bond_stiffness(const BondKernelData& d, const ScalarField& stiffness, int count) {
+  Kokkos::parallel_for(
+      "pdimpact::node_bond_stiffness", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        double sum = 0;
+        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
+          if (d.broken(b)) continue;
+          const int j = d.neighbors(b);
+          sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
+        }
+        stiffness(i) = sum;
       });
 }
 

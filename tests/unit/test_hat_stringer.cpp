@@ -20,6 +20,7 @@
 #include "deck_text.hpp"
 #include "lamina_test_support.hpp"
 #include "pdimpact/driver/simulation.hpp"
+#include "pdimpact/geometry/hat_noodle.hpp"
 #include "pdimpact/geometry/hat_profile.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
@@ -93,6 +94,43 @@ TEST(HatStringer, ProfileLengthAndShape) {
   HatDimensions tight = h;
   tight.corner_radius = 2 * kInch;
   EXPECT_THROW(sample_hat_profile(tight, dx), std::invalid_argument);
+}
+
+// The noodle's wedge: the kite between the foot's sharp corner and the arc's centre, less the
+// arc's sector, R^2 tan(theta/2) - R^2 theta/2 (theta the web's angle to the flange).
+TEST(HatStringer, NoodleSectionIsTheWedgeUnderEachWebFoot) {
+  const HatDimensions h = test_hat();
+  const double run = 0.5 * h.width - h.flange_width - 0.5 * h.crown_width;
+  const double theta = std::atan2(h.height - h.thickness, run);
+  const double R = h.corner_radius;
+  const double wedge = R * R * (std::tan(0.5 * theta) - 0.5 * theta);
+  const NoodleSection coarse = sample_hat_noodle(h, 0.141 * kInch);
+  EXPECT_NEAR(coarse.area, wedge, 2e-3 * wedge);
+  ASSERT_EQ(coarse.points.size(), 2u);  // one node per foot, at the centroid
+  const double foot = -0.5 * h.width + h.flange_width;
+  const auto& c = coarse.points[0];
+  EXPECT_NEAR(c[0], foot, R * std::tan(0.5 * theta));  // within the wedge's reach of the foot
+  EXPECT_GT(c[1], 0);
+  EXPECT_LT(c[1], coarse.height);
+  EXPECT_EQ(coarse.points[1][0], -c[0]);
+  EXPECT_EQ(coarse.points[1][1], c[1]);
+  // A finer lattice: several points, all in the wedge (outside the arc, under the web line).
+  const NoodleSection fine = sample_hat_noodle(h, 0.005 * kInch);
+  EXPECT_GT(fine.points.size(), 20u);
+  const double cy = foot - R * std::tan(0.5 * theta), cz = R;
+  for (std::size_t k = 0; k < fine.points.size() / 2; ++k) {
+    const auto& p = fine.points[k];
+    EXPECT_GT(std::hypot(p[0] - cy, p[1] - cz), R);
+    EXPECT_GT(std::cos(theta) * p[1] - std::sin(theta) * (p[0] - foot), 0);  // under the web
+    EXPECT_GT(p[1], 0);
+  }
+  std::printf(
+      "noodle wedge: %.6g in^2 (closed form %.6g in^2), centroid %.4f in off the foot, "
+      "%.4f in up\n",
+      coarse.area / (kInch * kInch), wedge / (kInch * kInch), (c[0] - foot) / kInch, c[1] / kInch);
+  HatDimensions sharp = h;
+  sharp.corner_radius = 0;
+  EXPECT_THROW(sample_hat_noodle(sharp, 0.141 * kInch), std::invalid_argument);
 }
 
 struct Model {

@@ -10,8 +10,8 @@
      plies each). The rate term is an exact split step, so the step is the elastic one
      (7.24e-8 s with the contact penalty; with the old explicit rate term and 8 sublaminates by
      angle it was 4.2e-9 s, which had forced 4 sublaminates).
-     130,592 nodes (the skin's 89,888 and 8 x 48 x 106 on the stringer), the paper's "about
-     130,000".
+     130,804 nodes (the skin's 89,888, 8 x 48 x 106 on the stringer and 2 x 106 in the noodle),
+     the paper's "about 130,000".
      Calibration: none here. The rate term's tau is the flat panel's; the contact stiffness is
      set to the flat panel's default (its derived value, from the flat panel's stiffest node), so
      both panels see the same contact penalty. -->
@@ -27,6 +27,9 @@
       <!-- The rate term's tau (D = tau x stiffness): the paper gives no D; the flat panel's
            value (flat_panel_paper.xml says where it comes from and what it does). -->
       <Parameter name="Rate Time" type="string" value="0.16 us"/>
+    </ParameterList>
+    <ParameterList name="8552_resin">
+      <Parameter name="File" type="string" value="../materials/8552_resin.xml"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">
@@ -64,6 +67,14 @@
       <Parameter name="Flange Width" type="string" value="1.4 in"/>
       <Parameter name="Crown Width" type="string" value="1.2 in"/>
       <Parameter name="Corner Radius" type="string" value="0.25 in"/>
+    </ParameterList>
+    <!-- The paper's noodle, "homogeneous isotropic material with a modulus corresponding to
+         resin": the 0.0037 in^2 wedge under each web foot, one node column each at the grid
+         spacing (a finer Section Spacing samples it with more). -->
+    <ParameterList name="noodle">
+      <Parameter name="Shape" type="string" value="Hat Noodle"/>
+      <Parameter name="Material" type="string" value="8552_resin"/>
+      <Parameter name="Stringer" type="string" value="stringer"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Node Sets">

@@ -3,7 +3,9 @@
      3.67 in window) with a hat stringer at half the paper's size along x through its centre
      (2.7 in wide, 0.7 in high, 0.7 in flanges, 0.6 in crown, 0.15 in corner radii; the paper's
      33/50/17 stringer layup in 4 homogeneous sublaminates, as stringer_panel_paper.xml), its flanges bonded
-     to the skin. The 1 in, 11.4 g projectile strikes the crown. No rate term. 9,960 nodes. -->
+     to the skin, and its noodle (8552 resin, xml/materials/8552_resin.xml: one PMB node column
+     in each web foot's 0.0012 in^2 wedge, bonded to skin and stringer by resin bonds). The 1 in,
+     11.4 g projectile strikes the crown. No rate term. 10,020 nodes. -->
 <ParameterList name="pdimpact">
   <Parameter name="Title" type="string" value="IM7/8552 skin-stringer panel, quick resolution"/>
   <ParameterList name="Discretization">
@@ -13,6 +15,9 @@
   <ParameterList name="Materials">
     <ParameterList name="IM7_8552">
       <Parameter name="File" type="string" value="../materials/IM7_8552.xml"/>
+    </ParameterList>
+    <ParameterList name="8552_resin">
+      <Parameter name="File" type="string" value="../materials/8552_resin.xml"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Laminates">
@@ -48,6 +53,11 @@
       <Parameter name="Flange Width" type="string" value="0.7 in"/>
       <Parameter name="Crown Width" type="string" value="0.6 in"/>
       <Parameter name="Corner Radius" type="string" value="0.15 in"/>
+    </ParameterList>
+    <ParameterList name="noodle">
+      <Parameter name="Shape" type="string" value="Hat Noodle"/>
+      <Parameter name="Material" type="string" value="8552_resin"/>
+      <Parameter name="Stringer" type="string" value="stringer"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Node Sets">

@@ -20,6 +20,7 @@
 #include "pdimpact/material/lamina.hpp"
 #include "pdimpact/material/lamina_model.hpp"
 #include "pdimpact/material/laminate_definition.hpp"
+#include "pdimpact/material/mixed_model.hpp"
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/material/pmb_properties.hpp"
 #include "pdimpact/parallel/partition.hpp"
@@ -92,6 +93,9 @@ class Simulation {
   std::array<double, 3> linear_momentum() const;
   std::int64_t broken_bonds() const;
   BondKernelData bond_data() const;
+  /// A mixed deck's PMB bonds (nullptr otherwise) and their kernel data.
+  const PmbPart* pmb_part() const { return pmb_part_ ? &*pmb_part_ : nullptr; }
+  BondKernelData pmb_data() const;
 
   /// This rank's nodes (owned, then ghosts) and bonds; the whole model on one rank.
   const Nodes& nodes() const { return nodes_; }
@@ -139,6 +143,13 @@ class Simulation {
   /// Warnings (warnings_) for a region whose lattice spacing is not the Grid Spacing, and for a
   /// horizon larger than the whole body.
   void note_adjusted_spacing(const input::Section& section, const Region& region);
+  /// A mixed deck: each laminate region without an Interface Material takes the deck's only
+  /// PMB material; with several, the region must name one.
+  /// Hat Noodle regions: their spacing across is at most their nodes' nearest neighbour
+  /// distance (the short-range contact distance scales with it).
+  void fit_noodle_spacing();
+  void resolve_interface_materials(const input::Section& regions,
+                                   const std::vector<std::string>& pmb_names);
   void note_horizon_beyond_body(const input::Section& discretization);
   /// Refuses an impactor that overlaps the target at t = 0 or whose path misses it.
   void check_impactor_path(const input::Section& impactor) const;
@@ -181,7 +192,12 @@ class Simulation {
   std::optional<ShotTracker> shot_;  // with an impactor
   double initial_impactor_energy_ = 0;
   std::optional<ShortRangeForces> short_range_;
-  std::optional<LaminaModel> lamina_;   // laminate regions: the lamina bond model
+  std::optional<LaminaModel> lamina_;  // laminate regions: the lamina bond model
+  // A deck mixing PMB and laminate regions (material/mixed_model.hpp): its PMB bonds, which
+  // bonds_ (the lamina's then) leaves out, and each local PMB bond's global row (checkpoints).
+  std::optional<PmbPart> pmb_part_;
+  std::vector<std::int64_t> pmb_bond_rows_;
+  std::int64_t global_pmb_bonds_ = 0;
   std::optional<ViscousStep> viscous_;  // its rate term, where a lamina has Rate Time > 0
 
   VectorField u_, v_, y_, f_;

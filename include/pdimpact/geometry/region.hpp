@@ -2,11 +2,12 @@
 // Regions: lattice blocks of nodes, each of one material. A Box is filled with the grid spacing in
 // every direction; a Plate uses the grid spacing in plane and a number of node layers through its
 // thickness; a Laminate is a plate of laminate layers; a Hat Stringer is a laminate that follows
-// a hat profile in y-z, extruded along x.
+// a hat profile in y-z, extruded along x; a Hat Noodle fills a hat stringer's web feet.
 #include <array>
 #include <string>
 #include <vector>
 
+#include "pdimpact/geometry/hat_noodle.hpp"
 #include "pdimpact/geometry/hat_profile.hpp"
 #include "pdimpact/geometry/nodes.hpp"
 #include "pdimpact/input/deck.hpp"
@@ -17,8 +18,11 @@ namespace pdimpact {
 
 struct Region {
   std::string name;
-  int material = 0;                 // PMB material, or the laminate's lamina when laminate >= 0
-  int laminate = -1;                // a Laminate region: index of its laminate
+  int material = 0;   // PMB material, or the laminate's lamina when laminate >= 0
+  int laminate = -1;  // a Laminate region: index of its laminate
+  // Laminate regions: the PMB material whose constants their nodes take in bonds to PMB
+  // regions (-1: none named; the deck's only PMB material then, see Simulation).
+  int interface_material = -1;
   std::array<double, 3> lower{};    // [m]
   std::array<double, 3> spacing{};  // lattice spacing per axis [m]; z: the thinnest layer
   std::array<int, 3> counts{};      // nodes per axis
@@ -39,17 +43,26 @@ struct Region {
   // from its base `lower[2]`), counts[0] nodes along x on each, and the hat's height.
   std::vector<ProfilePoint> profile;
   double hat_height = 0;
+  HatDimensions hat_dimensions;
+  // Hat Noodle regions: the hat stringer region they fill (an index into the deck's regions),
+  // and the section's points, each node standing for noodle.area / (points per wedge) x the
+  // hat's spacing along x. plate_size holds the x and y extents; noodle.height the z extent.
+  int stringer = -1;
+  NoodleSection noodle;
 
   bool rotated() const { return !rotated_points.empty(); }
   bool hat() const { return !profile.empty(); }
+  bool is_noodle() const { return stringer >= 0; }
   long long nodes_per_layer() const {
     if (hat()) return 1LL * counts[0] * static_cast<long long>(profile.size());
+    if (is_noodle()) return 1LL * counts[0] * static_cast<long long>(noodle.points.size());
     return rotated() ? static_cast<long long>(rotated_points.size()) : 1LL * counts[0] * counts[1];
   }
   long long node_count() const { return nodes_per_layer() * counts[2]; }
   /// Size along axis d [m].
   double extent(int d) const {
     if (hat()) return d == 2 ? hat_height : plate_size[d];
+    if (is_noodle()) return d == 2 ? noodle.height : plate_size[d];
     if (d == 2 && laminate >= 0) {
       double t = 0;
       for (double layer : layer_thickness) t += layer;
@@ -62,11 +75,14 @@ struct Region {
 input::SchemaPtr region_schema();
 
 /// Reads one region; `material_names` resolves a PMB material, `laminates` a Laminate region's
-/// stack, `grid_spacing` sets the lattice.
+/// stack, `earlier` (the regions read before it) a Hat Noodle's stringer, `grid_spacing` sets the
+/// lattice.
 Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
-                   const std::vector<LaminateDefinition>& laminates, double grid_spacing);
+                   const std::vector<LaminateDefinition>& laminates,
+                   const std::vector<Region>& earlier, double grid_spacing);
 
-/// Fills the regions' lattices, in deck order. Throws InputError when two regions overlap.
+/// Fills the regions' lattices, in deck order. Throws InputError when two regions overlap (a
+/// noodle lies inside its stringer's bounding box by design).
 Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file);
 
 }  // namespace pdimpact

@@ -109,7 +109,8 @@ struct LaminaModel {
 };
 
 /// Per-node density, a stiffness scale (the matrix micromodulus, for short-range forces) and no
-/// PMB critical stretch, for the solver parts shared with PMB.
+/// PMB critical stretch, for the solver parts shared with PMB (0 density and stiffness at the
+/// nodes of PMB regions: merge_pmb_properties fills them).
 NodeProperties lamina_properties(const Nodes& nodes, const LaminaModel& model,
                                  const std::vector<LaminaMaterial>& laminae,
                                  const std::vector<Region>& regions);

@@ -22,8 +22,15 @@ double continuum_family_moment(double horizon);
 /// Sum of |xi| V over the family of an interior node of a lattice with these spacings.
 double lattice_family_moment(const std::array<double, 3>& spacing, double horizon);
 
+/// PMB constants of every node from its material (nodes.material).
 NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
                                  const std::vector<PmbMaterial>& materials,
                                  const std::vector<Region>& regions, double horizon);
+/// The same with node i's material `material_of[i]` (-1: none; zero stiffness and density).
+/// The Node Family scaling uses each node's family in `bonds`.
+NodeProperties assign_properties(const Nodes& nodes, const BondList& bonds,
+                                 const std::vector<PmbMaterial>& materials,
+                                 const std::vector<Region>& regions, double horizon,
+                                 const std::vector<int>& material_of);
 
 }  // namespace pdimpact

@@ -13,6 +13,9 @@ namespace pdimpact {
 
 Nodes local_nodes(const Nodes& nodes, const Partition& p);
 BondList local_bonds(const BondList& bonds, const Partition& p);
+/// The same for a list whose owned rows (owned_bond_rows) are `rows` (a mixed deck's PMB part).
+BondList local_bonds(const BondList& bonds, const Partition& p,
+                     const std::vector<std::int64_t>& rows);
 NodeProperties local_properties(const NodeProperties& properties, const Partition& p);
 /// `global_id`: the local nodes' global ids (local_nodes(...).global_id).
 LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,

@@ -29,6 +29,12 @@ struct Partition {
 };
 
 /// This rank's partition of the nodes with positions `x` and bonds `bonds` over `ranks` ranks.
-Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank);
+/// The ghosts also cover the bonds of `also` (a mixed deck's PMB part), whose own rows
+/// owned_bond_rows gives.
+Partition make_partition(const VectorField& x, const BondList& bonds, int ranks, int rank,
+                         const BondList* also = nullptr);
+
+/// The global index of each of the owned nodes' bonds in the whole-model list `bonds`.
+std::vector<std::int64_t> owned_bond_rows(const BondList& bonds, const Partition& p);
 
 }  // namespace pdimpact

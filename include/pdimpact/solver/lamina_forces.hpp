@@ -55,10 +55,12 @@ void compute_lamina_energy_density(const LaminaModel& model, const VectorField& 
 double lamina_strain_energy(const LaminaModel& model, const VectorField& x, const VectorField& y,
                             const ScalarField& volume, int count, const Halo& halo = Halo());
 /// Silling-Askari step with each bond's own stiffness and a bound for the dilatation term [s].
-/// The rate term does not enter: its split step is unconditionally stable.
+/// The rate term does not enter: its split step is unconditionally stable. `extra_per_node`
+/// (if not empty): further stiffness per volume of each node [N/m^4] (a mixed deck's PMB bonds).
 double lamina_stable_time_step(const LaminaModel& model, const ScalarField& density,
                                const ScalarField& volume, int count, double node_spring,
-                               double extra_per_volume);
+                               double extra_per_volume,
+                               const ScalarField& extra_per_node = ScalarField());
 /// max_i V_i sum_j V_j c_ij / |xi_ij| [N/m], the scale of the default contact stiffness.
 double lamina_max_node_stiffness(const LaminaModel& model, const ScalarField& volume, int count);
 

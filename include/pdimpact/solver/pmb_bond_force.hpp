@@ -35,6 +35,8 @@ struct BondKernelData {
 /// Force density on each node from its bonds; breaks bonds whose stretch exceeds s0 (tension).
 /// Returns nothing; writes `force` (overwritten, not accumulated).
 void compute_bond_forces(const BondKernelData& data, const VectorField& force, int count);
+/// The same, added to `force` (a mixed deck's PMB bonds after the lamina's forces).
+void add_bond_forces(const BondKernelData& data, const VectorField& force, int count);
 
 /// Strain energy density W_i = 1/2 sum_j w_ij V_j of each node [J/m^3].
 void compute_strain_energy_density(const BondKernelData& data, const ScalarField& energy,
@@ -45,6 +47,14 @@ double total_strain_energy(const BondKernelData& data, int count);
 
 /// Fraction of each node's bonds that are broken.
 void compute_damage(const BondKernelData& data, const ScalarField& damage, int count);
+/// The same over the bonds of two lists together (a mixed deck's lamina and PMB bonds).
+void compute_damage(const BondKernelData& a, const BondKernelData& b, const ScalarField& damage,
+                    int count);
+
+/// Each node's spring stiffness per volume on its intact bonds, sum_j V_j c_ij / |xi_ij|
+/// [N/m^4] (a mixed deck's PMB share of the stable step).
+void compute_node_bond_stiffness(const BondKernelData& data, const ScalarField& stiffness,
+                                 int count);
 
 /// Broken stored bonds: each physical bond is stored at both ends, so twice its count over all
 /// ranks (ghost nodes store no bonds).
