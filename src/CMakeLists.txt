@@ -26,6 +26,7 @@ add_library(pdimpact_core
   solver/viscous_step.cpp
   solver/lamina_damage.cpp
   contact/rigid_impactor.cpp
+  contact/impactor_shapes.cpp
   contact/impactor_surface.cpp
   contact/impactor_path.cpp
   contact/shot_outcome.cpp

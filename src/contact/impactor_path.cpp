@@ -19,7 +19,7 @@ ImpactorPath survey_impactor_path(const RigidImpactor& imp, const VectorField& x
   // Flying along its axis the impactor sweeps a tube of its own radius; turned against its
   // flight it may sweep more, up to its bounding sphere about the nose centre.
   const bool along_axis = w[0] * a[0] + w[1] * a[1] + w[2] * a[2] > 1 - 1e-12;
-  const double rear = shape.type == ImpactorShape::Type::Sphere ? shape.radius : shape.length;
+  const double rear = shape_rear(shape);
   const double radius =
       along_axis ? shape.radius : std::sqrt(shape.radius * shape.radius + rear * rear);
   path.sweep_radius = radius;

@@ -6,40 +6,10 @@
 namespace pdimpact {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-/// Segments of a quarter circle in the profile.
-constexpr int kArcSegments = 8;
-
-/// (axial, radial) points from the nose tip to the rear centre.
+/// (axial, radial) points from the nose tip to the rear centre, each once.
 std::vector<std::pair<double, double>> profile(const ImpactorShape& s) {
-  std::vector<std::pair<double, double>> p;
-  auto arc = [&](double centre_t, double centre_r, double radius, double from, double to,
-                 int segments) {
-    for (int k = 0; k <= segments; ++k) {
-      const double angle = segments > 0 ? from + (to - from) * k / segments : from;
-      p.emplace_back(centre_t + radius * std::cos(angle), centre_r + radius * std::sin(angle));
-    }
-  };
-  switch (s.type) {
-    case ImpactorShape::Type::Sphere:
-      arc(0, 0, s.radius, 0, kPi, 2 * kArcSegments);
-      break;
-    case ImpactorShape::Type::HemisphericalCylinder:
-      arc(0, 0, s.radius, 0, kPi / 2, kArcSegments);
-      p.emplace_back(-s.length, s.radius);
-      p.emplace_back(-s.length, 0);
-      break;
-    case ImpactorShape::Type::FlatCylinder: {
-      const double core = s.radius - s.edge_radius;
-      p.emplace_back(0, 0);
-      arc(-s.edge_radius, core, s.edge_radius, 0, kPi / 2, s.edge_radius > 0 ? kArcSegments : 0);
-      p.emplace_back(-s.length, s.radius);
-      p.emplace_back(-s.length, 0);
-      break;
-    }
-  }
   std::vector<std::pair<double, double>> distinct;  // a zero edge radius repeats a point
-  for (const auto& q : p) {
+  for (const auto& q : shape_profile(s)) {
     if (distinct.empty() || std::hypot(q.first - distinct.back().first,
                                        q.second - distinct.back().second) > 1e-12 * s.radius) {
       distinct.push_back(q);
@@ -74,7 +44,7 @@ SurfaceMesh impactor_surface(const ImpactorShape& shape, const std::array<double
     pole.push_back(r <= pole_tolerance);
     const int ring = pole.back() ? 1 : segments;
     for (int j = 0; j < ring; ++j) {
-      const double phi = 2 * kPi * j / segments;
+      const double phi = 2 * impactor_geometry::kPi * j / segments;
       for (int d = 0; d < 3; ++d) {
         mesh.points.push_back(t * a[d] + r * (std::cos(phi) * u[d] + std::sin(phi) * w[d]));
       }

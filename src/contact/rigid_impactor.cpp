@@ -16,16 +16,7 @@ double RigidImpactor::kinetic_energy() const {
 input::SchemaPtr impactor_schema() {
   using namespace input;
   using units::kLength;
-  auto sphere = std::make_shared<Schema>("A sphere; Position is its centre.");
-  auto flat = std::make_shared<Schema>(
-      "A cylinder with a flat face and a rounded edge; Position is the centre of the face.");
-  flat->quantity("Length", kLength, "Cylinder length behind the face", "", positive(), true)
-      .quantity("Edge Radius", kLength, "Fillet radius of the face's edge", "0 m", non_negative());
-  auto nose = std::make_shared<Schema>(
-      "A cylinder with a hemispherical nose (the modified ASTM D8101 projectile); Position is "
-      "the hemisphere's centre.");
-  nose->quantity("Length", kLength, "Cylinder length behind the hemisphere's centre", "",
-                 positive(), true);
+  const auto shapes = impactor_shape_schemas();
   auto s = std::make_shared<Schema>(
       "A rigid impactor (translation only) in penalty contact with all nodes. Absent: none.");
   s->quantity("Radius", kLength, "Radius of the sphere or cylinder", "", positive(), true)
@@ -42,45 +33,19 @@ input::SchemaPtr impactor_schema() {
       .real("Contact Stiffness Factor", "Multiplies the default contact stiffness", "1", positive())
       .real("Friction", "Coulomb friction coefficient between impactor and nodes", "0",
             non_negative())
-      .variant("Shape", "Impactor solid",
-               {{"Sphere", sphere}, {"Flat Cylinder", flat}, {"Hemispherical Cylinder", nose}},
-               "Sphere");
+      .variant("Shape", "Impactor solid (contact/impactor_shapes.hpp)",
+               {shapes.begin(), shapes.end()}, "Sphere");
   return s;
 }
 
 RigidImpactor read_impactor(const input::Section& s, double default_stiffness) {
   RigidImpactor imp;
-  const std::string shape = s.text("Shape");
-  imp.shape.radius = s.quantity("Radius", units::kLength);
-  if (shape == "Sphere") {
-    imp.shape.type = ImpactorShape::Type::Sphere;
-  } else {
-    imp.shape.type = shape == "Flat Cylinder" ? ImpactorShape::Type::FlatCylinder
-                                              : ImpactorShape::Type::HemisphericalCylinder;
-    imp.shape.length = s.quantity("Length", units::kLength);
-    if (shape == "Flat Cylinder") {
-      imp.shape.edge_radius = s.quantity("Edge Radius", units::kLength);
-      if (imp.shape.edge_radius > imp.shape.radius || imp.shape.edge_radius > imp.shape.length) {
-        s.fail("Edge Radius", "must not exceed the Radius or the Length");
-      }
-    }
-  }
+  imp.shape = read_impactor_shape(s);
   if (s.has("Mass") == s.has("Density")) s.fail("Mass", "give exactly one of Mass and Density");
   if (s.has("Mass")) {
     imp.mass = s.quantity("Mass", units::kMass);
   } else {
-    const double pi = 3.14159265358979323846, r = imp.shape.radius;
-    double volume = 4.0 / 3.0 * pi * r * r * r;
-    if (imp.shape.type == ImpactorShape::Type::HemisphericalCylinder) {
-      volume = 2.0 / 3.0 * pi * r * r * r + pi * r * r * imp.shape.length;
-    } else if (imp.shape.type == ImpactorShape::Type::FlatCylinder) {
-      // Pappus: the fillet removes a spandrel of area (1 - pi/4) e^2 whose centroid lies
-      // e (10 - 3 pi) / (12 - 3 pi) inside the cylinder's edge.
-      const double e = imp.shape.edge_radius;
-      const double centroid = r - e * (10 - 3 * pi) / (12 - 3 * pi);
-      volume = pi * r * r * imp.shape.length - 2 * pi * centroid * (1 - pi / 4) * e * e;
-    }
-    imp.mass = s.quantity("Density", units::kDensity) * volume;
+    imp.mass = s.quantity("Density", units::kDensity) * shape_volume(imp.shape);
   }
   imp.position = s.vector3("Position", units::kLength);
   imp.velocity = s.vector3("Velocity", units::kVelocity);

@@ -53,8 +53,7 @@ ShotTracker::ShotTracker(const RigidImpactor& imp, const VectorField& x, double 
       },
       Kokkos::Max<double>(far));
   far_face_ = comm::max(far) + clearance;
-  rear_offset_ =
-      imp.shape.type == ImpactorShape::Type::Sphere ? imp.shape.radius : imp.shape.length;
+  rear_offset_ = shape_rear(imp.shape);
 }
 
 void ShotTracker::update(const RigidImpactor& imp) {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "deck_text.hpp"
+#include "pdimpact/core/error.hpp"
 #include "pdimpact/driver/ballistic_limit.hpp"
 #include "pdimpact/driver/simulation.hpp"
 
@@ -63,19 +64,19 @@ TEST(Impactor, SphereOnFreePlateConservesMomentumAndEnergy) {
 TEST(Impactor, ShapesPenetrationDepths) {
   const double axis[3] = {0, 0, -1};  // flying down
   double n[3];
-  ImpactorShape sphere{ImpactorShape::Type::Sphere, 1.0, 0, 0};
+  ImpactorShape sphere{shape_index<SphereShape>(), 1.0, 0, 0};
   const double below[3] = {0, 0, -0.75};
   EXPECT_DOUBLE_EQ(sphere.penetration(below, axis, n), 0.25);
   EXPECT_DOUBLE_EQ(n[2], -1.0);
   const double rear[3] = {0, 0.6, 0.6};  // behind the centre: the ball has no "behind"
   EXPECT_NEAR(sphere.penetration(rear, axis, n), 1 - 0.6 * std::sqrt(2.0), 1e-15);
-  ImpactorShape nose{ImpactorShape::Type::HemisphericalCylinder, 1.0, 3.0, 0};
+  ImpactorShape nose{shape_index<HemisphericalCylinderShape>(), 1.0, 3.0, 0};
   const double side[3] = {0.9, 0, 1.5};  // on the cylinder, behind the nose centre
   EXPECT_NEAR(nose.penetration(side, axis, n), 0.1, 1e-15);
   EXPECT_NEAR(n[0], 1.0, 1e-15);
   const double behind[3] = {0, 0, 3.5};
   EXPECT_LT(nose.penetration(behind, axis, n), 0);
-  ImpactorShape flat{ImpactorShape::Type::FlatCylinder, 1.0, 2.0, 0.2};
+  ImpactorShape flat{shape_index<FlatCylinderShape>(), 1.0, 2.0, 0.2};
   const double face[3] = {0.1, 0, 0.05};  // 0.05 behind the face, near the axis
   EXPECT_NEAR(flat.penetration(face, axis, n), 0.05, 1e-15);
   EXPECT_NEAR(n[2], -1.0, 1e-15);
@@ -83,6 +84,51 @@ TEST(Impactor, ShapesPenetrationDepths) {
   EXPECT_LT(flat.penetration(corner, axis, n), 0);
   const double fillet[3] = {0.85, 0, 0.1};  // inside the fillet: 0.2 - |(0.05, 0.1)|
   EXPECT_NEAR(flat.penetration(fillet, axis, n), 0.2 - std::sqrt(0.05 * 0.05 + 0.1 * 0.1), 1e-14);
+}
+
+TEST(Impactor, ChamferedCylinderPenetrationDepths) {
+  const double axis[3] = {0, 0, -1};  // flying down: t = -z
+  double n[3];
+  ImpactorShape fsp{shape_index<ChamferedCylinderShape>(), 1.0, 2.0, 0.2};
+  const double face[3] = {0.1, 0, 0.05};  // near the axis, 0.05 behind the face
+  EXPECT_NEAR(fsp.penetration(face, axis, n), 0.05, 1e-15);
+  EXPECT_NEAR(n[2], -1.0, 1e-15);
+  // On the chamfer's bisector, 0.01 inside it: the chamfer plane r + t = 0.8 (t = -z).
+  const double h = 0.01 / std::sqrt(2.0);
+  const double cut[3] = {0.9 - h, 0, 0.1 + h};
+  EXPECT_NEAR(fsp.penetration(cut, axis, n), 0.01, 1e-14);
+  EXPECT_NEAR(n[0], 1 / std::sqrt(2.0), 1e-14);
+  EXPECT_NEAR(n[2], -1 / std::sqrt(2.0), 1e-14);
+  const double corner[3] = {0.95, 0, 0.02};  // cut away by the chamfer
+  EXPECT_LT(fsp.penetration(corner, axis, n), 0);
+  const double side[3] = {0.95, 0, 1.0};  // behind the chamfer, 0.05 in from the side
+  EXPECT_NEAR(fsp.penetration(side, axis, n), 0.05, 1e-15);
+  EXPECT_NEAR(n[0], 1.0, 1e-15);
+  const double behind[3] = {0, 0, 2.5};
+  EXPECT_LT(fsp.penetration(behind, axis, n), 0);
+}
+
+TEST(Impactor, ChamferedCylinderFromADeck) {
+  auto deck = [](const std::string& chamfer) {
+    test::PlateDeck d;
+    d.extra =
+        list("Impactor", param("Shape", "Chamfered Cylinder") + param("Radius", "5.5 mm") +
+                             param("Length", "6.4 mm") + param("Chamfer", chamfer) +
+                             param("Density", "7850 kg/m^3") + param("Position", "0 0 8.5 mm") +
+                             param("Velocity", "0 0 -500 m/s"));
+    return d.deck();
+  };
+  const Simulation sim(deck("1.2 mm"));
+  const RigidImpactor& imp = *sim.impactor();
+  EXPECT_EQ(shape_name(imp.shape), "Chamfered Cylinder");
+  EXPECT_NEAR(imp.mass, 7850 * shape_volume(imp.shape), 1e-15);
+  EXPECT_NEAR(shape_rear(imp.shape), 0.0064, 1e-15);
+  try {
+    const Simulation bad(deck("6 mm"));
+    FAIL() << "a chamfer wider than the radius must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Impactor/Chamfer"), std::string::npos) << e.what();
+  }
 }
 
 // A 1 cm sphere flying along -z at a target whose nodes span z in [-1, 0] mm: the far face

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 
+#include "pdimpact/contact/impactor_shapes.hpp"
 #include "pdimpact/contact/impactor_surface.hpp"
 
 namespace pdimpact {
@@ -67,7 +68,7 @@ TEST(ImpactorSurface, SphereIsClosedAndOnTheSurface) {
 
 TEST(ImpactorSurface, HemisphericalCylinderIsClosedAndOnTheSurface) {
   ImpactorShape rod;
-  rod.type = ImpactorShape::Type::HemisphericalCylinder;
+  rod.type = shape_index<HemisphericalCylinderShape>();
   rod.radius = 0.00635;
   rod.length = 0.04;
   const double r = rod.radius;
@@ -76,17 +77,32 @@ TEST(ImpactorSurface, HemisphericalCylinderIsClosedAndOnTheSurface) {
 
 TEST(ImpactorSurface, FlatCylinderWithAndWithoutEdgeRadius) {
   ImpactorShape punch;
-  punch.type = ImpactorShape::Type::FlatCylinder;
+  punch.type = shape_index<FlatCylinderShape>();
   punch.radius = 0.01;
   punch.length = 0.03;
   const double cylinder = kPi * punch.radius * punch.radius * punch.length;
   expect_closed_surface_of(punch, cylinder);
   // The fillet removes the revolved corner (the e x e square less its quarter disc; Pappus).
-  punch.edge_radius = 0.002;
-  const double e = punch.edge_radius, core = punch.radius - e;
+  punch.edge = 0.002;
+  const double e = punch.edge, core = punch.radius - e;
   const double corner_area = e * e * (1 - kPi / 4);
   const double corner_centroid = core + e / (6 * (1 - kPi / 4));
   expect_closed_surface_of(punch, cylinder - 2 * kPi * corner_centroid * corner_area);
+}
+
+// The chamfered end is a frustum of radii R - c and R over the length c, the rest a cylinder:
+// an independent closed form for the shape's own volume (Pappus on the cut-off triangle).
+TEST(ImpactorSurface, ChamferedCylinderIsClosedAndOnTheSurface) {
+  ImpactorShape fsp;
+  fsp.type = shape_index<ChamferedCylinderShape>();
+  fsp.radius = 0.0055;
+  fsp.length = 0.0064;
+  fsp.edge = 0.0012;
+  const double R = fsp.radius, c = fsp.edge;
+  const double frustum = kPi * c / 3 * (R * R + R * (R - c) + (R - c) * (R - c));
+  const double solid = frustum + kPi * R * R * (fsp.length - c);
+  EXPECT_NEAR(shape_volume(fsp), solid, 1e-12 * solid);
+  expect_closed_surface_of(fsp, solid);
 }
 
 }  // namespace

@@ -110,9 +110,9 @@
   <ParameterList name="Short-Range Forces">
     <Parameter name="Skin Factor" type="double" value="2"/>
   </ParameterList>
-  <!-- This bracket was the by-angle smearing's (V50 420 ft/s). The homogeneous panel has not been
-       shot yet; on the flat panel the change moved V50 from 340 to 265 ft/s, so the Lower
-       Velocity may perforate: lower it then, as the run's message says. -->
+  <!-- This bracket was the by-angle smearing's (V50 420 ft/s). With homogeneous smearing and
+       gated frames, before the noodle, 380 ft/s perforated at 16.8 m/s (README, 2026-12-20),
+       so the Lower Velocity may perforate: lower it then, as the run's message says. -->
   <ParameterList name="Ballistic Limit">
     <Parameter name="Lower Velocity" type="string" value="360 ft/s"/>
     <Parameter name="Upper Velocity" type="string" value="440 ft/s"/>
