@@ -56,6 +56,17 @@ struct BondForceKernel {
   }
 };
 
+/// A node's spring stiffness per volume on its intact bonds, sum_j V_j c_ij / |xi_ij|.
+KOKKOS_INLINE_FUNCTION double intact_bond_stiffness(const BondKernelData& d, int i) {
+  double sum = 0;
+  for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
+    if (d.broken(b)) continue;
+    const int j = d.neighbors(b);
+    sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
+  }
+  return sum;
+}
+
 }  // namespace
 
 void compute_bond_forces(const BondKernelData& data, const VectorField& force, int count) {
@@ -121,15 +132,8 @@ void compute_damage(const BondKernelData& a, const BondKernelData& b, const Scal
 
 void compute_node_bond_stiffness(const BondKernelData& d, const ScalarField& stiffness, int count) {
   Kokkos::parallel_for(
-      "pdimpact::node_bond_stiffness", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
-        double sum = 0;
-        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
-          if (d.broken(b)) continue;
-          const int j = d.neighbors(b);
-          sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
-        }
-        stiffness(i) = sum;
-      });
+      "pdimpact::node_bond_stiffness", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { stiffness(i) = intact_bond_stiffness(d, i); });
 }
 
 std::int64_t broken_bond_copies(const BondKernelData& d) {
@@ -146,12 +150,7 @@ double stable_time_step(const BondKernelData& d, const ScalarField& density, int
   Kokkos::parallel_reduce(
       "pdimpact::stable_time_step", NodeRange(0, count),
       KOKKOS_LAMBDA(int i, double& m) {
-        double sum = 0;
-        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
-          if (d.broken(b)) continue;
-          const int j = d.neighbors(b);
-          sum += d.volume(j) * bond_stiffness(d.stiffness(i), d.stiffness(j)) * d.inv_length(b);
-        }
+        const double sum = intact_bond_stiffness(d, i);
         if (sum > 0) {
           const double dt_i =
               sqrt_(2.0 * density(i) / (sum + node_spring / d.volume(i) + extra_per_volume));
