@@ -22,6 +22,9 @@ add_library(pdimpact_core
   material/lamina_model.cpp
   material/mixed_model.cpp
   solver/pmb_bond_force.cpp
+  solver/bond_model.cpp
+  solver/pmb_model.cpp
+  solver/lamina_bond_model.cpp
   solver/lamina_forces.cpp
   solver/viscous_step.cpp
   solver/lamina_damage.cpp
@@ -37,6 +40,14 @@ add_library(pdimpact_core
   output/hdf5_file.cpp
   output/field_writer.cpp
   output/history_writer.cpp
+  setup/material_input.cpp
+  setup/laminate_input.cpp
+  setup/region_input.cpp
+  setup/node_set_input.cpp
+  setup/boundary_condition_input.cpp
+  setup/impactor_input.cpp
+  setup/short_range_input.cpp
+  setup/strength_scatter_input.cpp
   driver/deck_schema.cpp
   driver/simulation.cpp
   driver/run.cpp

@@ -37,6 +37,9 @@ gtest_discover_tests(pdimpact_unit_tests
 
 # CLI-level regression tests. Post-processing uses the system Python, which has h5py and numpy.
 set(regression ${CMAKE_CURRENT_SOURCE_DIR}/regression)
+# Folders include only folders below them (no cycles); physics folders never see the deck.
+add_test(NAME source_layering
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_layering.py ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_bad_decks
   COMMAND ${regression}/check_bad_decks.sh $<TARGET_FILE:pdimpact> ${regression}/bad_decks)
 add_test(NAME cli_bad_command_lines

@@ -15,28 +15,39 @@ namespace {
 const char* const kFields[] = {"displacement", "velocity", "position", "force"};
 constexpr int kImpactorValues = 11;  // position, velocity, force, contact energy, peak force
 
-/// This rank's even block of a bond list's broken flags in global order (`rows`: each local
-/// bond's global row).
-std::vector<std::uint8_t> broken_block(const FlagField& broken,
-                                       const std::vector<std::int64_t>& rows, std::int64_t global) {
-  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), broken);
-  const std::vector<double> flags(host.data(), host.data() + host.size());
-  const std::vector<double> collected = collect_rows(flags.data(), 1, rows, global);
-  return std::vector<std::uint8_t>(collected.begin(), collected.end());
+/// A bond array's values (one per local bond) in this rank's even block of the global order
+/// (`rows`: each local bond's global row).
+template <class View>
+std::vector<typename View::value_type> bond_block(const View& values,
+                                                  const std::vector<std::int64_t>& rows,
+                                                  std::int64_t global) {
+  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), values);
+  const std::vector<double> local(host.data(), host.data() + host.size());
+  const std::vector<double> collected = collect_rows(local.data(), 1, rows, global);
+  return std::vector<typename View::value_type>(collected.begin(), collected.end());
 }
 
-/// The inverse: reads dataset `name` and sets each local bond's flag from its global row.
-void read_broken(output::H5File& file, const std::string& name, const FlagField& broken,
-                 const std::vector<std::int64_t>& rows, std::int64_t global) {
+/// The inverse: reads dataset `name` and sets each local bond's value from its global row.
+template <class View>
+void read_bond_block(output::H5File& file, const std::string& name, hid_t type, const View& values,
+                     const std::vector<std::int64_t>& rows, std::int64_t global) {
   const RowBlock bonds = even_block(global, comm::rank(), comm::size());
-  std::vector<std::uint8_t> block(bonds.count);
-  file.read_rows(name, H5T_NATIVE_UINT8, block.data(), global, 1, bonds.first, bonds.count);
-  const std::vector<double> flags =
+  std::vector<typename View::value_type> block(bonds.count);
+  file.read_rows(name, type, block.data(), global, 1, bonds.first, bonds.count);
+  const std::vector<double> local =
       fetch_rows(std::vector<double>(block.begin(), block.end()), 1, global, rows);
-  auto host = Kokkos::create_mirror_view(broken);
-  for (std::size_t b = 0; b < flags.size(); ++b) host(b) = static_cast<std::uint8_t>(flags[b]);
-  Kokkos::deep_copy(broken, host);
+  auto host = Kokkos::create_mirror_view(values);
+  for (std::size_t b = 0; b < local.size(); ++b) {
+    host(b) = static_cast<typename View::value_type>(local[b]);
+  }
+  Kokkos::deep_copy(values, host);
 }
+
+/// A bond model's arrays in a checkpoint, each under its dataset name.
+struct BondBlocks {
+  std::vector<std::uint8_t> broken;
+  std::vector<std::vector<double>> state;
+};
 
 }  // namespace
 
@@ -45,22 +56,18 @@ void Simulation::write_checkpoint(const std::string& path) const {
   // stored bonds, in global order.
   const int rank = comm::rank(), ranks = comm::size();
   const RowBlock nodes = even_block(global_nodes_, rank, ranks);
-  const RowBlock bonds = even_block(global_stored_bonds_, rank, ranks);
   const VectorField fields[] = {u_, v_, y_, f_};
   std::vector<double> block[4];
   for (int k = 0; k < 4; ++k) block[k] = collect_nodes(fields[k], partition_, global_nodes_);
-  const std::vector<std::uint8_t> broken =
-      broken_block(bonds_.broken, partition_.global_bonds(), global_stored_bonds_);
-  // A mixed deck's PMB bonds, in their own global order.
-  const RowBlock pmb_bonds = even_block(global_pmb_bonds_, rank, ranks);
-  const std::vector<std::uint8_t> pmb_broken =
-      pmb_part_ ? broken_block(pmb_part_->bonds.broken, pmb_bond_rows_, global_pmb_bonds_)
-                : std::vector<std::uint8_t>();
-  // The interply cohesive damage, per stored bond (0 off the interply bonds).
-  std::vector<double> damage_block;
-  if (lamina_) {
-    auto damage = Kokkos::create_mirror_view_and_copy(HostSpace(), lamina_->interply_damage);
-    damage_block = collect_rows(damage.data(), 1, partition_.global_bonds(), global_stored_bonds_);
+  // Each bond model's broken flags and state, in its own bonds' global order.
+  std::vector<BondBlocks> bond_blocks(bond_models_.size());
+  for (std::size_t k = 0; k < bond_models_.size(); ++k) {
+    const CheckpointRows& r = checkpoint_rows_[k];
+    const std::vector<std::int64_t> rows = r.rows ? *r.rows : partition_.global_bonds();
+    bond_blocks[k].broken = bond_block(bond_models_[k]->bonds().broken, rows, r.global);
+    for (const BondState& state : bond_models_[k]->checkpoint_state()) {
+      bond_blocks[k].state.push_back(bond_block(state.values, rows, r.global));
+    }
   }
   const double dissipation = viscous_dissipation();  // collective
   const double breakage = breakage_dissipation();    // collective
@@ -80,15 +87,16 @@ void Simulation::write_checkpoint(const std::string& path) const {
       file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
                         nodes.first, nodes.count);
     }
-    file.dataset_rows("broken", H5T_NATIVE_UINT8, broken.data(), global_stored_bonds_, 1,
-                      bonds.first, bonds.count);
-    if (pmb_part_) {
-      file.dataset_rows("pmb_broken", H5T_NATIVE_UINT8, pmb_broken.data(), global_pmb_bonds_, 1,
-                        pmb_bonds.first, pmb_bonds.count);
-    }
-    if (lamina_) {
-      file.dataset_rows("interply_damage", H5T_NATIVE_DOUBLE, damage_block.data(),
-                        global_stored_bonds_, 1, bonds.first, bonds.count);
+    for (std::size_t k = 0; k < bond_models_.size(); ++k) {
+      const CheckpointRows& r = checkpoint_rows_[k];
+      const RowBlock bonds = even_block(r.global, rank, ranks);
+      file.dataset_rows(r.prefix + "broken", H5T_NATIVE_UINT8, bond_blocks[k].broken.data(),
+                        r.global, 1, bonds.first, bonds.count);
+      const auto state = bond_models_[k]->checkpoint_state();
+      for (std::size_t a = 0; a < state.size(); ++a) {
+        file.dataset_rows(r.prefix + state[a].name, H5T_NATIVE_DOUBLE,
+                          bond_blocks[k].state[a].data(), r.global, 1, bonds.first, bonds.count);
+      }
     }
     if (impactor_) {
       const RigidImpactor& m = *impactor_;
@@ -107,7 +115,6 @@ void Simulation::restore_checkpoint(const std::string& path) {
   // Each rank reads its blocks and fetches the rows it holds from the others' blocks.
   const int rank = comm::rank(), ranks = comm::size();
   const RowBlock nodes = even_block(global_nodes_, rank, ranks);
-  const RowBlock bonds = even_block(global_stored_bonds_, rank, ranks);
   output::H5File file(path, output::H5File::Mode::Read, true);
   if (file.read_attribute("nodes") != global_nodes_ ||
       file.read_attribute("stored_bonds") != static_cast<double>(global_stored_bonds_) ||
@@ -136,19 +143,14 @@ void Simulation::restore_checkpoint(const std::string& path) {
     std::copy(rows.begin(), rows.end(), host.data());
     Kokkos::deep_copy(fields[k], host);
   }
-  read_broken(file, "broken", bonds_.broken, partition_.global_bonds(), global_stored_bonds_);
-  if (pmb_part_) {
-    read_broken(file, "pmb_broken", pmb_part_->bonds.broken, pmb_bond_rows_, global_pmb_bonds_);
-  }
-  if (lamina_) {
-    std::vector<double> damage_block(bonds.count);
-    file.read_rows("interply_damage", H5T_NATIVE_DOUBLE, damage_block.data(), global_stored_bonds_,
-                   1, bonds.first, bonds.count);
-    const std::vector<double> rows =
-        fetch_rows(damage_block, 1, global_stored_bonds_, partition_.global_bonds());
-    auto damage = Kokkos::create_mirror_view(lamina_->interply_damage);
-    std::copy(rows.begin(), rows.end(), damage.data());
-    Kokkos::deep_copy(lamina_->interply_damage, damage);
+  for (std::size_t k = 0; k < bond_models_.size(); ++k) {
+    const CheckpointRows& r = checkpoint_rows_[k];
+    const std::vector<std::int64_t> rows = r.rows ? *r.rows : partition_.global_bonds();
+    read_bond_block(file, r.prefix + "broken", H5T_NATIVE_UINT8, bond_models_[k]->bonds().broken,
+                    rows, r.global);
+    for (const BondState& state : bond_models_[k]->checkpoint_state()) {
+      read_bond_block(file, r.prefix + state.name, H5T_NATIVE_DOUBLE, state.values, rows, r.global);
+    }
   }
   if (impactor_) {
     double values[kImpactorValues];

@@ -2,16 +2,15 @@
 
 #include <sstream>
 
-#include "pdimpact/contact/rigid_impactor.hpp"
-#include "pdimpact/contact/short_range_forces.hpp"
 #include "pdimpact/driver/ballistic_limit.hpp"
-#include "pdimpact/geometry/node_set.hpp"
-#include "pdimpact/geometry/region.hpp"
-#include "pdimpact/material/lamina.hpp"
-#include "pdimpact/material/laminate_definition.hpp"
-#include "pdimpact/material/pmb.hpp"
-#include "pdimpact/material/strength_scatter.hpp"
-#include "pdimpact/solver/boundary_conditions.hpp"
+#include "pdimpact/setup/boundary_condition_input.hpp"
+#include "pdimpact/setup/impactor_input.hpp"
+#include "pdimpact/setup/laminate_input.hpp"
+#include "pdimpact/setup/material_input.hpp"
+#include "pdimpact/setup/node_set_input.hpp"
+#include "pdimpact/setup/region_input.hpp"
+#include "pdimpact/setup/short_range_input.hpp"
+#include "pdimpact/setup/strength_scatter_input.hpp"
 
 namespace pdimpact {
 namespace {

@@ -84,9 +84,6 @@ RunSummary Simulation::run(std::ostream& log) {
   if (writer) history.emplace(dir + "/history.csv", history_columns());
   const int n = nodes_.owned;
   ScalarField damage("pdimpact::damage", n);
-  const FamilyDamage family_damage{ScalarField("pdimpact::fiber_damage", lamina_ ? n : 0),
-                                   ScalarField("pdimpact::matrix_damage", lamina_ ? n : 0),
-                                   ScalarField("pdimpact::delamination", lamina_ ? n : 0)};
 
   auto snapshot = [&] {
     timers_.time("output", [&] {
@@ -96,17 +93,12 @@ RunSummary Simulation::run(std::ostream& log) {
         if (name == "velocity") data.push_back({name, 3, block(v_), "m/s"});
         if (name == "force") data.push_back({name, 3, block(f_), "N/m^3"});
         if (name == "damage") {
-          if (pmb_part_) {
-            compute_damage(bond_data(), pmb_data(), damage, n);
-          } else {
-            compute_damage(bond_data(), damage, n);
-          }
+          compute_damage(damage);
           data.push_back({name, 1, block(damage), "1"});
-          if (lamina_) {
-            compute_lamina_damage(*lamina_, family_damage, n);
-            data.push_back({"fiber_damage", 1, block(family_damage.fiber), "1"});
-            data.push_back({"matrix_damage", 1, block(family_damage.matrix), "1"});
-            data.push_back({"delamination", 1, block(family_damage.delamination), "1"});
+          for (const auto& model : bond_models_) {
+            for (const auto& family : model->family_damage(n)) {
+              data.push_back({family.name, 1, block(family.values), "1"});
+            }
           }
         }
       }
@@ -230,7 +222,7 @@ RunSummary Simulation::run(std::ostream& log) {
     s.absorbed_energy = initial_impactor_energy_ - impactor_->kinetic_energy();
     s.peak_force = shot_->peak_force();
   }
-  compute_damage(bond_data(), damage, n);
+  compute_damage(damage);
   Kokkos::parallel_reduce(
       "pdimpact::max_damage", NodeRange(0, n),
       KOKKOS_LAMBDA(int i, double& m) { m = damage(i) > m ? damage(i) : m; },

@@ -14,8 +14,18 @@
 #include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/local_model.hpp"
+#include "pdimpact/setup/boundary_condition_input.hpp"
+#include "pdimpact/setup/impactor_input.hpp"
+#include "pdimpact/setup/laminate_input.hpp"
+#include "pdimpact/setup/material_input.hpp"
+#include "pdimpact/setup/node_set_input.hpp"
+#include "pdimpact/setup/region_input.hpp"
+#include "pdimpact/setup/short_range_input.hpp"
+#include "pdimpact/setup/strength_scatter_input.hpp"
 #include "pdimpact/solver/integrator.hpp"
+#include "pdimpact/solver/lamina_bond_model.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
+#include "pdimpact/solver/pmb_model.hpp"
 
 namespace pdimpact {
 
@@ -110,6 +120,7 @@ Simulation::Simulation(const input::Deck& deck)
   read_bond_filters(root.sublist("Bond Filters"));
   if (any_laminate) {
     lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
+    set_interply_reference(*lamina_, nodes_.x, nodes_.volume, nodes_.count);
     if (any_pmb) pmb_part_ = build_pmb_part(nodes_, bonds_, materials_, regions_, horizon_);
     bonds_ = lamina_->bonds;
     properties_ = lamina_properties(nodes_, *lamina_, laminae_, regions_);
@@ -157,6 +168,7 @@ Simulation::Simulation(const input::Deck& deck)
     }
   }
   distribute();
+  assemble_bond_models();
 
   const input::Section out = root.sublist("Output");
   output_.directory = out.text("Directory");
@@ -465,6 +477,25 @@ void Simulation::distribute() {
   for (auto& set : node_sets_) set = local_node_set(set, partition_);
 }
 
+void Simulation::assemble_bond_models() {
+  if (lamina_) {
+    bond_models_.push_back(std::make_unique<LaminaBondModel>(*lamina_));
+  } else {
+    bond_models_.push_back(
+        std::make_unique<PmbModel>(bonds_, properties_.stiffness, properties_.critical_stretch));
+  }
+  checkpoint_rows_.push_back({"", nullptr, global_stored_bonds_});
+  if (pmb_part_) {
+    bond_models_.push_back(std::make_unique<PmbModel>(
+        pmb_part_->bonds, pmb_part_->constants.stiffness, pmb_part_->constants.critical_stretch));
+    checkpoint_rows_.push_back({"pmb_", &pmb_bond_rows_, global_pmb_bonds_});
+  }
+}
+
+BondModelInput Simulation::bond_model_input() const {
+  return BondModelInput{nodes_.x, y_, y_previous_, nodes_.volume, nodes_.owned, &partition_.halo};
+}
+
 BondKernelData Simulation::bond_data() const {
   return BondKernelData{y_,
                         nodes_.volume,
@@ -490,12 +521,9 @@ BondKernelData Simulation::pmb_data() const {
 void Simulation::compute_forces() {
   timers_.time("halo exchange", [&] { partition_.halo.exchange(y_); });
   timers_.time("bond forces", [&] {
-    if (lamina_) {
-      compute_lamina_forces(*lamina_, nodes_.x, y_, nodes_.volume, f_, nodes_.owned,
-                            partition_.halo, y_previous_);
-      if (pmb_part_) add_bond_forces(pmb_data(), f_, nodes_.owned);
-    } else {
-      compute_bond_forces(bond_data(), f_, nodes_.owned);
+    const BondModelInput in = bond_model_input();
+    for (std::size_t k = 0; k < bond_models_.size(); ++k) {
+      bond_models_[k]->compute_forces(in, f_, k > 0);
     }
   });
   timers_.time("boundary conditions", [&] {
@@ -587,8 +615,20 @@ double Simulation::kinetic_energy() const {
 }
 
 std::int64_t Simulation::broken_bonds() const {
-  const std::int64_t pmb = pmb_part_ ? broken_bond_copies(pmb_data()) : 0;
-  return comm::sum(broken_bond_copies(bond_data()) + pmb) / 2;
+  std::int64_t copies = 0;
+  for (const auto& model : bond_models_) copies += model->broken_bond_copies();
+  return comm::sum(copies) / 2;
+}
+
+void Simulation::compute_damage(const ScalarField& damage) const {
+  const int n = nodes_.owned;
+  const IndexField broken("pdimpact::broken_bond_count", n), stored("pdimpact::bond_count", n);
+  for (const auto& model : bond_models_) model->count_bonds(broken, stored, n);
+  Kokkos::parallel_for(
+      "pdimpact::damage", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
+        damage(i) =
+            stored(i) > 0 ? static_cast<double>(broken(i)) / static_cast<double>(stored(i)) : 0.0;
+      });
 }
 
 double Simulation::short_range_energy() const {
@@ -596,35 +636,37 @@ double Simulation::short_range_energy() const {
 }
 
 double Simulation::stable_step(double node_spring, double extra_per_volume) const {
+  // The first model's step, with the other models' stiffness per node added.
   const int n = nodes_.owned;
-  if (lamina_) {
-    ScalarField pmb_stiffness;
-    if (pmb_part_) {
-      pmb_stiffness = ScalarField("pdimpact::pmb_node_stiffness", n);
-      compute_node_bond_stiffness(pmb_data(), pmb_stiffness, n);
+  ScalarField others;
+  for (std::size_t k = 1; k < bond_models_.size(); ++k) {
+    if (k == 1) {
+      others = ScalarField("pdimpact::other_models_stiffness", n);
+      bond_models_[k]->node_stiffness(nodes_.volume, others, n);
+      continue;
     }
-    return comm::min(lamina_stable_time_step(*lamina_, properties_.density, nodes_.volume, n,
-                                             node_spring, extra_per_volume, pmb_stiffness));
+    const ScalarField more("pdimpact::more_stiffness", n);
+    bond_models_[k]->node_stiffness(nodes_.volume, more, n);
+    Kokkos::parallel_for(
+        "pdimpact::add_stiffness", NodeRange(0, n), KOKKOS_LAMBDA(int i) { others(i) += more(i); });
   }
-  return comm::min(pdimpact::stable_time_step(bond_data(), properties_.density, n, node_spring,
-                                              extra_per_volume));
+  return comm::min(bond_models_.front()->stable_time_step(properties_.density, nodes_.volume, n,
+                                                          node_spring, extra_per_volume, others));
 }
 
 double Simulation::node_stiffness() const {
-  const double pmb = pmb_part_ ? max_node_stiffness(pmb_data(), nodes_.owned) : 0.0;
-  return comm::max(
-      std::max(pmb, lamina_ ? lamina_max_node_stiffness(*lamina_, nodes_.volume, nodes_.owned)
-                            : max_node_stiffness(bond_data(), nodes_.owned)));
+  double k = 0;
+  for (const auto& model : bond_models_) {
+    k = std::max(k, model->max_node_stiffness(nodes_.volume, nodes_.owned));
+  }
+  return comm::max(k);
 }
 
 double Simulation::strain_energy() const {
-  if (lamina_) {
-    const double pmb = pmb_part_ ? total_strain_energy(pmb_data(), nodes_.owned) : 0.0;
-    return comm::sum(
-        lamina_strain_energy(*lamina_, nodes_.x, y_, nodes_.volume, nodes_.owned, partition_.halo) +
-        pmb);
-  }
-  return comm::sum(total_strain_energy(bond_data(), nodes_.owned));
+  const BondModelInput in = bond_model_input();
+  double local = 0;
+  for (const auto& model : bond_models_) local += model->strain_energy(in);
+  return comm::sum(local);
 }
 
 std::array<double, 3> Simulation::linear_momentum() const {
@@ -636,49 +678,19 @@ std::array<double, 3> Simulation::linear_momentum() const {
 std::size_t Simulation::node_bytes() const {
   std::size_t bytes = 0;
   for (const auto& v : {nodes_.x, u_, v_, y_, f_}) bytes += v.span() * sizeof(double);
-  for (const auto& s :
-       {nodes_.volume, properties_.density, properties_.stiffness, properties_.critical_stretch}) {
-    bytes += s.span() * sizeof(double);
+  for (const auto& s : {nodes_.volume, properties_.density}) bytes += s.span() * sizeof(double);
+  // A pure PMB deck's stiffness and critical stretch are its model's constants (counted there).
+  if (lamina_) {
+    bytes += (properties_.stiffness.span() + properties_.critical_stretch.span()) * sizeof(double);
   }
   bytes += (nodes_.material.span() + nodes_.region.span()) * sizeof(int);
-  bytes += bonds_.offsets.span() * sizeof(std::int64_t);
-  if (pmb_part_) {
-    bytes += pmb_part_->bonds.offsets.span() * sizeof(std::int64_t) +
-             2 * pmb_part_->constants.stiffness.span() * sizeof(double);
-  }
-  if (lamina_) {
-    const LaminaModel& m = *lamina_;
-    for (const auto& v : {m.dilatation, m.weighted_volume, m.shear13, m.shear23, m.fiber_cos,
-                          m.fiber_sin, m.softening, m.rate_time, m.mixed_mode_exponent, m.theta,
-                          m.dilatation_term, m.breakage_energy, m.hourglass}) {
-      bytes += v.span() * sizeof(double);
-    }
-    bytes += (m.layer.span() + m.frame_stress.span() + m.frame_before.span() + m.fit.span() +
-              m.fit_normal_gradient.span() + m.fit_factor.span()) *
-                 sizeof(double) +
-             (m.interply_begin.span() + m.interply_slot.span()) * sizeof(std::int64_t);
-  }
+  for (const auto& model : bond_models_) bytes += model->node_bytes();
   return bytes;
 }
 
 std::size_t Simulation::bond_bytes() const {
-  std::size_t bytes = bonds_.neighbors.span() * sizeof(int) +
-                      bonds_.inv_length.span() * sizeof(double) +
-                      bonds_.broken.span() * sizeof(std::uint8_t);
-  if (pmb_part_) {
-    const BondList& b = pmb_part_->bonds;
-    bytes += b.neighbors.span() * sizeof(int) + b.inv_length.span() * sizeof(double) +
-             b.broken.span() * sizeof(std::uint8_t);
-  }
-  if (lamina_) {
-    const LaminaModel& m = *lamina_;
-    bytes += (m.micromodulus.span() + m.limit_tension.span() + m.limit_compression.span() +
-              m.interply_damage.span() + m.interply_reference.span() + m.interply_toughness.span() +
-              m.pair_result.span()) *
-                 sizeof(double) +
-             m.interply_pair.span() * sizeof(int) +
-             (m.family.span() + m.pair_broken.span()) * sizeof(std::uint8_t);
-  }
+  std::size_t bytes = 0;
+  for (const auto& model : bond_models_) bytes += model->bond_bytes();
   return bytes;
 }
 

@@ -11,6 +11,13 @@
 
 namespace pdimpact::input {
 
+bool Section::has(const std::string& name) const {
+  return list_->isParameter(name);
+}
+bool Section::has_sublist(const std::string& name) const {
+  return list_->isSublist(name);
+}
+
 std::string Section::path_of(const std::string& name) const {
   return path_.empty() ? name : path_ + "/" + name;
 }

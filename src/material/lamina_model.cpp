@@ -9,7 +9,6 @@
 #include "pdimpact/core/device_array.hpp"
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/material/interply_cohesive.hpp"
-#include "pdimpact/solver/lamina_forces.hpp"
 
 namespace pdimpact {
 
@@ -500,7 +499,6 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.pair_broken = FlagField("pdimpact::lamina_pair_broken", pairs);
   model.owned = n;
   model.global_id = nodes.global_id;
-  set_interply_reference(model, nodes.x, nodes.volume, n);
   return model;
 }
 

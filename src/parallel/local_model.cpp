@@ -85,25 +85,10 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   m.bonds = local_bonds(model.bonds, p, bond_of);
   m.owned = p.owned;
   m.global_id = global_id;
-  m.family = take_rows(model.family, bond_of);
-  m.micromodulus = take_rows(model.micromodulus, bond_of);
-  m.limit_tension = take_rows(model.limit_tension, bond_of);
-  m.limit_compression = take_rows(model.limit_compression, bond_of);
-  m.interply_damage = take_rows(model.interply_damage, bond_of);
-  m.fit_reference = take_rows(model.fit_reference, bond_of);
-  for (ScalarField* f : {&m.dilatation, &m.weighted_volume, &m.shear13, &m.shear23, &m.fiber_cos,
-                         &m.fiber_sin, &m.softening, &m.rate_time, &m.mixed_mode_exponent, &m.theta,
-                         &m.dilatation_term, &m.breakage_energy, &m.hourglass}) {
-    *f = take_rows(*f, rows);
-  }
-  m.ply = take_rows(model.ply, rows);
-  m.fit = take_rows(model.fit, rows);
-  m.reference_fit = take_rows(model.reference_fit, rows);
-  m.fit_normal_gradient = take_rows(model.fit_normal_gradient, rows);
-  m.fit_factor = take_rows(model.fit_factor, rows);
-  m.layer = take_rows(model.layer, rows);
-  m.frame_stress = take_rows(model.frame_stress, rows);
-  m.frame_before = take_rows(model.frame_before, rows);
+  for_each_array(m, [&](const char*, auto& view, ArrayRows at, ArrayRole) {
+    if (at == ArrayRows::Node) view = take_rows(view, rows);
+    if (at == ArrayRows::Bond) view = take_rows(view, bond_of);
+  });
 
   // Interply bonds, slots and pairs: a local pair for each pair with an owned end.
   const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.offsets);
@@ -135,10 +120,9 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   m.interply_begin = to_device(local_begin, model.interply_begin.label());
   m.interply_slot = to_device(local_slot, model.interply_slot.label());
   m.interply_pair = to_device(local_pair, model.interply_pair.label());
-  m.interply_reference = take_rows(model.interply_reference, pair_of);
-  m.interply_toughness = take_rows(model.interply_toughness, pair_of);
-  m.pair_result = take_rows(model.pair_result, pair_of);
-  m.pair_broken = take_rows(model.pair_broken, pair_of);
+  for_each_array(m, [&](const char*, auto& view, ArrayRows at, ArrayRole) {
+    if (at == ArrayRows::Pair) view = take_rows(view, pair_of);
+  });
   return m;
 }
 

@@ -982,6 +982,34 @@ double lamina_strain_energy(const LaminaModel& model, const VectorField& x, cons
   return total;
 }
 
+namespace {
+
+/// Node i's stiffness per volume on its bonds for the stable step [N/m^4]: each bond's own
+/// stiffness (interply bonds at least their shear micromodulus; in-layer bonds with the
+/// zero-energy-mode control's bound, layer_fit.hpp) and a bound for the dilatation term.
+KOKKOS_INLINE_FUNCTION double lamina_node_stiffness(const LaminaModel& m, const ScalarField& volume,
+                                                    int i) {
+  double sum = 0, moment = 0;
+  for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
+    const int j = m.bonds.neighbors(b);
+    double c = m.micromodulus(b);
+    if (m.family(b) == kInterplyBond) {
+      const double s = m.shear13(i) > m.shear23(i) ? m.shear13(i) : m.shear23(i);
+      c = c > s ? c : s;
+    } else {
+      moment += volume(j) / m.bonds.inv_length(b);
+      c += m.hourglass(i) + m.hourglass(j);
+    }
+    sum += volume(j) * c * m.bonds.inv_length(b);
+  }
+  const double mi = m.weighted_volume(i);
+  const double k = m.dilatation(i) < 0 ? -m.dilatation(i) : m.dilatation(i);
+  if (mi > 0) sum += 8.0 * k * moment * moment / (mi * mi);
+  return sum;
+}
+
+}  // namespace
+
 double lamina_stable_time_step(const LaminaModel& model, const ScalarField& density,
                                const ScalarField& volume, int count, double node_spring,
                                double extra_per_volume, const ScalarField& extra_per_node) {
@@ -991,22 +1019,7 @@ double lamina_stable_time_step(const LaminaModel& model, const ScalarField& dens
   Kokkos::parallel_reduce(
       "pdimpact::lamina_stable_time_step", NodeRange(0, count),
       KOKKOS_LAMBDA(int i, double& low) {
-        double sum = 0, moment = 0;
-        for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
-          const int j = m.bonds.neighbors(b);
-          double c = m.micromodulus(b);
-          if (m.family(b) == kInterplyBond) {
-            const double s = m.shear13(i) > m.shear23(i) ? m.shear13(i) : m.shear23(i);
-            c = c > s ? c : s;
-          } else {
-            moment += volume(j) / m.bonds.inv_length(b);
-            c += m.hourglass(i) + m.hourglass(j);  // the control's bound (layer_fit.hpp)
-          }
-          sum += volume(j) * c * m.bonds.inv_length(b);
-        }
-        const double mi = m.weighted_volume(i);
-        const double k = m.dilatation(i) < 0 ? -m.dilatation(i) : m.dilatation(i);
-        if (mi > 0) sum += 8.0 * k * moment * moment / (mi * mi);
+        double sum = lamina_node_stiffness(m, volume, i);
         sum += node_spring / volume(i) + extra_per_volume;
         if (has_extra) sum += extra_per_node(i);
         if (sum > 0) {
@@ -1016,6 +1029,14 @@ double lamina_stable_time_step(const LaminaModel& model, const ScalarField& dens
       },
       Kokkos::Min<double>(dt));
   return dt;
+}
+
+void compute_lamina_node_stiffness(const LaminaModel& model, const ScalarField& volume,
+                                   const ScalarField& stiffness, int count) {
+  const LaminaModel m = model;
+  Kokkos::parallel_for(
+      "pdimpact::lamina_node_stiffness", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { stiffness(i) = lamina_node_stiffness(m, volume, i); });
 }
 
 double lamina_max_node_stiffness(const LaminaModel& model, const ScalarField& volume, int count) {

@@ -14,7 +14,6 @@
 #include "pdimpact/contact/shapes/flat_cylinder.hpp"
 #include "pdimpact/contact/shapes/hemispherical_cylinder.hpp"
 #include "pdimpact/contact/shapes/sphere.hpp"
-#include "pdimpact/input/schema.hpp"
 
 namespace pdimpact {
 
@@ -65,10 +64,6 @@ KOKKOS_INLINE_FUNCTION double ImpactorShape::penetration(const double p[3], cons
   return depth;
 }
 
-/// The deck's Shape choices, each with its parameters (the Impactor schema's variant).
-std::vector<std::pair<std::string, input::SchemaPtr>> impactor_shape_schemas();
-/// The shape named by the section's Shape with its dimensions (Radius given to all).
-ImpactorShape read_impactor_shape(const input::Section& s);
 std::string shape_name(const ImpactorShape& s);
 double shape_volume(const ImpactorShape& s);
 /// From the nose centre back to the impactor's rear, along the axis [m].

@@ -7,8 +7,6 @@
 
 #include "pdimpact/contact/impactor_shapes.hpp"
 #include "pdimpact/core/types.hpp"
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 
 namespace pdimpact {
 
@@ -25,10 +23,6 @@ struct RigidImpactor {
 
   double kinetic_energy() const;
 };
-
-input::SchemaPtr impactor_schema();
-/// `default_stiffness` [N/m] is used when the deck gives no Contact Stiffness.
-RigidImpactor read_impactor(const input::Section& s, double default_stiffness);
 
 /// Adds the contact force densities to the first `count` (owned) nodes' `force` and sets the
 /// impactor's force and contact energy, summed over all ranks (collective) in global node order

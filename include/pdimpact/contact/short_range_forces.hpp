@@ -12,8 +12,6 @@
 
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/family/bond_list.hpp"
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 #include "pdimpact/parallel/halo.hpp"
 
 namespace pdimpact {
@@ -23,9 +21,6 @@ struct ShortRangeSettings {
   double skin_factor = 0.5;
   double stiffness_factor = 1.0;
 };
-
-input::SchemaPtr short_range_schema();
-ShortRangeSettings read_short_range(const input::Section& s);
 
 /// Under MPI, contact partners owned by other ranks come as contact ghosts: at each pair-list
 /// build every rank sends the owned nodes within the list's reach of another rank's owned

@@ -3,6 +3,7 @@
 // conditions) and the explicit time loop with its output.
 #include <array>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/material/pmb_properties.hpp"
 #include "pdimpact/parallel/partition.hpp"
+#include "pdimpact/solver/bond_model.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
 #include "pdimpact/solver/pmb_bond_force.hpp"
 #include "pdimpact/solver/viscous_step.hpp"
@@ -61,6 +63,9 @@ class Simulation {
  public:
   /// Builds the model; throws InputError for decks that validate but make no sense.
   explicit Simulation(const input::Deck& deck);
+  // The bond models point into the simulation's model data.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   /// `pdimpact check`: derived values (counts, horizon, bond constants, time step, memory).
   void print_check(std::ostream& os) const;
@@ -129,6 +134,12 @@ class Simulation {
  private:
   /// Cuts the model down to this rank's partition; refuses more ranks than the model can use.
   void distribute();
+  /// The bond models over this rank's bonds: the lamina model or the pure PMB one, then a mixed
+  /// deck's PMB part.
+  void assemble_bond_models();
+  BondModelInput bond_model_input() const;
+  /// Per owned node the fraction of its bonds (all models') that are broken.
+  void compute_damage(const ScalarField& damage) const;
   void compute_forces();
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
@@ -199,6 +210,16 @@ class Simulation {
   std::vector<std::int64_t> pmb_bond_rows_;
   std::int64_t global_pmb_bonds_ = 0;
   std::optional<ViscousStep> viscous_;  // its rate term, where a lamina has Rate Time > 0
+  // The bond models in force order (solver/bond_model.hpp), and for checkpoints each one's
+  // dataset prefix, its local bonds' global rows (null: the partition's, made when needed) and
+  // its global stored bond count.
+  std::vector<std::unique_ptr<BondModel>> bond_models_;
+  struct CheckpointRows {
+    std::string prefix;
+    const std::vector<std::int64_t>* rows = nullptr;
+    std::int64_t global = 0;
+  };
+  std::vector<CheckpointRows> checkpoint_rows_;
 
   VectorField u_, v_, y_, f_;
   VectorField y_previous_;  // with a lamina: the positions before this step's drift

@@ -7,8 +7,6 @@
 
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/geometry/nodes.hpp"
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 
 namespace pdimpact {
 
@@ -30,8 +28,6 @@ struct NodeSet {
   int size() const { return static_cast<int>(nodes.extent(0)); }
 };
 
-input::SchemaPtr node_set_schema();
-Shape read_shape(const input::Section& s);
 /// Selects the nodes in `shape`; `tolerance` [m] widens boundaries against round-off.
 NodeSet select_nodes(const std::string& name, const Shape& shape, const Nodes& nodes,
                      double tolerance);

@@ -9,10 +9,8 @@
 
 #include "pdimpact/geometry/hat_noodle.hpp"
 #include "pdimpact/geometry/hat_profile.hpp"
+#include "pdimpact/geometry/layer_mix.hpp"
 #include "pdimpact/geometry/nodes.hpp"
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
-#include "pdimpact/material/laminate_definition.hpp"
 
 namespace pdimpact {
 
@@ -71,15 +69,6 @@ struct Region {
     return rotated() ? plate_size[d] : counts[d] * spacing[d];
   }
 };
-
-input::SchemaPtr region_schema();
-
-/// Reads one region; `material_names` resolves a PMB material, `laminates` a Laminate region's
-/// stack, `earlier` (the regions read before it) a Hat Noodle's stringer, `grid_spacing` sets the
-/// lattice.
-Region read_region(const input::Section& s, const std::vector<std::string>& material_names,
-                   const std::vector<LaminateDefinition>& laminates,
-                   const std::vector<Region>& earlier, double grid_spacing);
 
 /// Fills the regions' lattices, in deck order. Throws InputError when two regions overlap (a
 /// noodle lies inside its stringer's bounding box by design).

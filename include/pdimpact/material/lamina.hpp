@@ -4,8 +4,6 @@
 // peridynamic lamina bond model (reference paper, Table 1).
 #include <string>
 
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 #include "pdimpact/material/laminate.hpp"
 
 namespace pdimpact {
@@ -31,9 +29,5 @@ struct LaminaMaterial {
 
   laminate::LaminaElastic in_plane() const { return {E11, E22, nu12, G12}; }
 };
-
-/// Parameters of a material with Model = Lamina.
-input::SchemaPtr lamina_schema();
-LaminaMaterial read_lamina(const input::Section& s);
 
 }  // namespace pdimpact

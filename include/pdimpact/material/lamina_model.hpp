@@ -108,6 +108,57 @@ struct LaminaModel {
   std::vector<LayerReport> calibrations;  // one per distinct layer geometry, for `check`
 };
 
+/// Where an array of the model has its rows: one per node (owned, then ghosts), one per stored
+/// bond (the model's bond list's order), or one per interply pair.
+enum class ArrayRows { Node, Bond, Pair };
+/// What an array holds: set-up constants, state a run carries from step to step (checkpoints
+/// hold it), a running per-node tally whose total checkpoints hold (breakage_energy_before), or
+/// scratch that each step recomputes.
+enum class ArrayRole { Constant, State, Tally, Scratch };
+
+/// Calls f(name, view, rows, role) for every per-node, per-bond and per-pair array of the model
+/// (LaminaModel or const LaminaModel), except its bond list (a BondList of its own) and the
+/// index arrays that locate the interply bonds' pairs (interply_begin, interply_slot,
+/// interply_pair: cutting the model to a rank renumbers them). This is the one list of the
+/// arrays: distribution to ranks (parallel/local_model.hpp), checkpoints and the byte counts
+/// follow from it, so a new array is declared here and nowhere else.
+template <class Model, class F>
+void for_each_array(Model& m, F&& f) {
+  using R = ArrayRows;
+  using A = ArrayRole;
+  f("family", m.family, R::Bond, A::Constant);
+  f("micromodulus", m.micromodulus, R::Bond, A::Constant);
+  f("limit_tension", m.limit_tension, R::Bond, A::Constant);
+  f("limit_compression", m.limit_compression, R::Bond, A::Constant);
+  f("interply_damage", m.interply_damage, R::Bond, A::State);
+  f("fit_reference", m.fit_reference, R::Bond, A::Constant);
+  f("dilatation", m.dilatation, R::Node, A::Constant);
+  f("weighted_volume", m.weighted_volume, R::Node, A::Constant);
+  f("shear13", m.shear13, R::Node, A::Constant);
+  f("shear23", m.shear23, R::Node, A::Constant);
+  f("fiber_cos", m.fiber_cos, R::Node, A::Constant);
+  f("fiber_sin", m.fiber_sin, R::Node, A::Constant);
+  f("ply", m.ply, R::Node, A::Constant);
+  f("softening", m.softening, R::Node, A::Constant);
+  f("rate_time", m.rate_time, R::Node, A::Constant);
+  f("mixed_mode_exponent", m.mixed_mode_exponent, R::Node, A::Constant);
+  f("hourglass", m.hourglass, R::Node, A::Constant);
+  f("reference_fit", m.reference_fit, R::Node, A::Constant);
+  f("fit", m.fit, R::Node, A::Scratch);
+  f("fit_normal_gradient", m.fit_normal_gradient, R::Node, A::Scratch);
+  f("fit_factor", m.fit_factor, R::Node, A::Scratch);
+  f("breakage_energy", m.breakage_energy, R::Node, A::Tally);
+  f("theta", m.theta, R::Node, A::Scratch);
+  f("dilatation_term", m.dilatation_term, R::Node, A::Scratch);
+  f("layer", m.layer, R::Node, A::Scratch);
+  f("frame_stress", m.frame_stress, R::Node, A::Scratch);
+  f("frame_before", m.frame_before, R::Node, A::Scratch);
+  f("interply_reference", m.interply_reference, R::Pair, A::Constant);
+  f("interply_toughness", m.interply_toughness, R::Pair, A::Constant);
+  f("pair_result", m.pair_result, R::Pair, A::Scratch);
+  f("pair_broken", m.pair_broken, R::Pair, A::Scratch);
+}
+
 /// Per-node density, a stiffness scale (the matrix micromodulus, for short-range forces) and no
 /// PMB critical stretch, for the solver parts shared with PMB (0 density and stiffness at the
 /// nodes of PMB regions: merge_pmb_properties fills them).
@@ -123,7 +174,9 @@ std::int64_t delaminate(LaminaModel& model, const IndexField& nodes, int count);
 
 /// Builds the model for the laminate regions (and the bondlines between a hat stringer's
 /// innermost layer and the top layer of a laminate plate right under its flanges). Throws
-/// InputError (naming the region) when a layer cannot be calibrated.
+/// InputError (naming the region) when a layer cannot be calibrated. The interply pairs'
+/// reference frames are left to solver/lamina_forces.hpp's set_interply_reference, which the
+/// caller runs next.
 LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
                                const std::vector<Region>& regions,
                                const std::vector<LaminaMaterial>& laminae, double horizon,

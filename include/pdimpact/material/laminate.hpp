@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "pdimpact/geometry/layer_mix.hpp"
+
 namespace pdimpact::laminate {
 
 using Matrix3 = std::array<std::array<double, 3>, 3>;  // Voigt order xx, yy, xy (engineering)
@@ -49,11 +51,6 @@ InPlaneConstants in_plane_constants(const Stiffness& s);
 /// symmetric). Throws std::invalid_argument when `count` is below the number of distinct angles.
 std::vector<Ply> smear(const std::vector<Ply>& plies, int count);
 
-/// A fibre angle's share of a laminate's thickness.
-struct AngleShare {
-  double angle = 0;     // [rad]
-  double fraction = 0;  // of the total thickness
-};
 /// The layup's distinct angles in order of first appearance, with their thickness fractions.
 std::vector<AngleShare> angle_shares(const std::vector<Ply>& plies);
 /// `count` equal sublaminates of the whole stack's thickness, each (in the model) of the whole

@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 #include "pdimpact/material/lamina.hpp"
 #include "pdimpact/material/laminate.hpp"
 
@@ -22,10 +20,6 @@ struct LaminateDefinition {
   // angle is then 0, the layer frame's axis). Empty for By Angle (one angle per sublaminate).
   std::vector<laminate::AngleShare> mix;
 };
-
-input::SchemaPtr laminate_schema();
-LaminateDefinition read_laminate(const input::Section& s,
-                                 const std::vector<LaminaMaterial>& laminae);
 
 /// A, B, D and engineering constants of the real and the smeared stack, and their mismatch.
 void print_laminate_report(std::ostream& os, const LaminateDefinition& laminate,

@@ -6,9 +6,6 @@
 #include <limits>
 #include <string>
 
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
-
 namespace pdimpact {
 
 /// How the micromodulus is scaled to the discrete family.
@@ -33,9 +30,5 @@ struct PmbMaterial {
   double critical_stretch_for(double horizon) const;
   bool breaks() const;
 };
-
-/// Parameters of a material with Model = PMB.
-input::SchemaPtr pmb_schema();
-PmbMaterial read_pmb(const input::Section& s);
 
 }  // namespace pdimpact

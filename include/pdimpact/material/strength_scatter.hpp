@@ -7,8 +7,6 @@
 #include <cstdint>
 
 #include "pdimpact/core/types.hpp"
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 #include "pdimpact/material/lamina_model.hpp"
 
 namespace pdimpact {
@@ -17,9 +15,6 @@ struct StrengthScatter {
   double coefficient_of_variation = 0;
   std::uint64_t seed = 1;
 };
-
-input::SchemaPtr strength_scatter_schema();
-StrengthScatter read_strength_scatter(const input::Section& s);
 
 /// PMB: each node's critical stretch times its factor (a bond takes the smaller of its ends',
 /// as without scatter). Before distribution: `global_id` of all `count` nodes.

@@ -9,8 +9,6 @@
 
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/geometry/node_set.hpp"
-#include "pdimpact/input/deck.hpp"
-#include "pdimpact/input/schema.hpp"
 
 namespace pdimpact {
 
@@ -35,10 +33,6 @@ struct BoundaryCondition {
     return type == Type::Fixed || type == Type::PrescribedVelocity;
   }
 };
-
-input::SchemaPtr boundary_condition_schema();
-BoundaryCondition read_boundary_condition(const input::Section& s,
-                                          const std::vector<NodeSet>& node_sets);
 
 /// Sets the constrained velocity components of the condition's nodes for time `time`.
 void apply_velocity_constraint(const BoundaryCondition& bc, const NodeSet& set,

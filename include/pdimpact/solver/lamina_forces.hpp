@@ -61,6 +61,9 @@ double lamina_stable_time_step(const LaminaModel& model, const ScalarField& dens
                                const ScalarField& volume, int count, double node_spring,
                                double extra_per_volume,
                                const ScalarField& extra_per_node = ScalarField());
+/// Each node's stiffness per volume on its bonds as the stable step counts it [N/m^4].
+void compute_lamina_node_stiffness(const LaminaModel& model, const ScalarField& volume,
+                                   const ScalarField& stiffness, int count);
 /// max_i V_i sum_j V_j c_ij / |xi_ij| [N/m], the scale of the default contact stiffness.
 double lamina_max_node_stiffness(const LaminaModel& model, const ScalarField& volume, int count);
 

@@ -6,8 +6,8 @@
 // sides, each with its own outward normal.
 #include "pdimpact/contact/impactor_shape.hpp"
 #include "pdimpact/contact/shapes/profile.hpp"
-#include "pdimpact/input/deck.hpp"
 #include "pdimpact/input/schema.hpp"
+#include "pdimpact/input/section.hpp"
 
 namespace pdimpact {
 

@@ -3,8 +3,8 @@
 // Position is the hemisphere's centre.
 #include "pdimpact/contact/impactor_shape.hpp"
 #include "pdimpact/contact/shapes/profile.hpp"
-#include "pdimpact/input/deck.hpp"
 #include "pdimpact/input/schema.hpp"
+#include "pdimpact/input/section.hpp"
 
 namespace pdimpact {
 

@@ -5,8 +5,8 @@
 
 #include "pdimpact/contact/impactor_shape.hpp"
 #include "pdimpact/contact/shapes/profile.hpp"
-#include "pdimpact/input/deck.hpp"
 #include "pdimpact/input/schema.hpp"
+#include "pdimpact/input/section.hpp"
 
 namespace pdimpact {
 
