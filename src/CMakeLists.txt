@@ -48,9 +48,13 @@ add_library(pdimpact_core
   setup/impactor_input.cpp
   setup/short_range_input.cpp
   setup/strength_scatter_input.cpp
+  setup/time_control_input.cpp
+  setup/output_input.cpp
+  setup/bond_filter_input.cpp
   driver/deck_schema.cpp
   driver/simulation.cpp
   driver/run.cpp
+  driver/run_observers.cpp
   driver/probit_fit.cpp
   driver/memory_estimate.cpp
   driver/progress.cpp

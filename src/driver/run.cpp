@@ -4,18 +4,14 @@
 #include <cmath>
 #include <functional>
 #include <iomanip>
-#include <limits>
-#include <optional>
 #include <ostream>
 #include <sstream>
 
-#include "pdimpact/contact/impactor_surface.hpp"
 #include "pdimpact/core/version.hpp"
 #include "pdimpact/driver/progress.hpp"
+#include "pdimpact/driver/run_observers.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/output/atomic_file.hpp"
-#include "pdimpact/output/field_writer.hpp"
-#include "pdimpact/output/history_writer.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/gather.hpp"
 #include "pdimpact/solver/lamina_damage.hpp"
@@ -44,20 +40,9 @@ bool Simulation::extend_undecided_shot(std::ostream* log) {
   return true;
 }
 
-RunSummary Simulation::run(std::ostream& log) {
-  // Every rank runs the loop and writes its block of each snapshot (parallel HDF5, global node
-  // order); rank 0 writes the index, histories and summary.
-  const bool writer = comm::root();
-  const std::string dir = output_.directory;
+output::MeshData Simulation::output_mesh() const {
   const int global = global_nodes_;
   auto block = [&](const auto& field) { return collect_nodes(field, partition_, global); };
-  if (writer) {
-    output::remove_previous_output(dir);
-    output::make_directory(dir);
-    output::write_text_atomically(
-        dir + "/deck_as_run.xml",
-        "<!-- " + file_ + " as run by pdimpact " + version() + " -->\n" + deck_xml_);
-  }
   // Material ids: the laminae's, then (a mixed deck) the PMB materials' after them.
   IndexField material = nodes_.material;
   if (pmb_part_) {
@@ -77,45 +62,23 @@ RunSummary Simulation::run(std::ostream& log) {
     for (const auto& m : materials_) mesh.material_names.push_back(m.name);
   }
   for (const auto& region : regions_) mesh.region_names.push_back(region.name);
-  std::optional<SurfaceMesh> body;
-  if (impactor_) body = impactor_surface(impactor_->shape, impactor_->axis);
-  output::FieldWriter fields(dir, mesh, std::move(body));
-  std::optional<output::HistoryWriter> history;
-  if (writer) history.emplace(dir + "/history.csv", history_columns());
-  const int n = nodes_.owned;
-  ScalarField damage("pdimpact::damage", n);
+  return mesh;
+}
 
-  auto snapshot = [&] {
-    timers_.time("output", [&] {
-      std::vector<output::FieldData> data;
-      for (const auto& name : output_.fields) {
-        if (name == "displacement") data.push_back({name, 3, block(u_), "m"});
-        if (name == "velocity") data.push_back({name, 3, block(v_), "m/s"});
-        if (name == "force") data.push_back({name, 3, block(f_), "N/m^3"});
-        if (name == "damage") {
-          compute_damage(damage);
-          data.push_back({name, 1, block(damage), "1"});
-          for (const auto& model : bond_models_) {
-            for (const auto& family : model->family_damage(n)) {
-              data.push_back({family.name, 1, block(family.values), "1"});
-            }
-          }
-        }
-      }
-      if (impactor_) {
-        const output::RigidBodyState body{impactor_->position, impactor_->velocity};
-        fields.write(step_, time_, data, &body);
-      } else {
-        fields.write(step_, time_, data);
-      }
-    });
-  };
-  auto record = [&] {
-    timers_.time("output", [&] {
-      const std::vector<double> row = history_row();  // collective
-      if (writer) history->row(row);
-    });
-  };
+RunSummary Simulation::run(std::ostream& log) {
+  // Every rank runs the loop and writes its block of each snapshot (parallel HDF5, global node
+  // order); rank 0 writes the index, histories and summary.
+  const bool writer = comm::root();
+  const std::string dir = output_.directory;
+  const int global = global_nodes_;
+  if (writer) {
+    output::remove_previous_output(dir);
+    output::make_directory(dir);
+    output::write_text_atomically(
+        dir + "/deck_as_run.xml",
+        "<!-- " + file_ + " as run by pdimpact " + version() + " -->\n" + deck_xml_);
+  }
+  const int n = nodes_.owned;
 
   log << "pdimpact run " << file_ << ": " << global << " nodes, "
       << (global_stored_bonds_ + global_pmb_bonds_) / 2 << " bonds, " << total_steps_
@@ -141,28 +104,14 @@ RunSummary Simulation::run(std::ostream& log) {
       return "impactor " + units::format(shot_->residual_velocity(*impactor_), units::kVelocity);
     };
   }
-  // Snapshot k of S is due at step round(k N / S): evenly spaced, the last at the final step.
-  // With more snapshots than steps, one per step. With a Snapshot Interval h, snapshot k is due
-  // at step round(k h / dt), however long the run goes, and the last step gets one too.
-  const bool by_interval = output_.snapshot_interval > 0;
-  const bool snapshots_on = by_interval || output_.snapshots > 0;
-  const long snapshot_count = by_interval ? std::numeric_limits<long>::max() : output_.snapshots;
-  long snapshots_due = 0;
-  auto due_step = [&](long k) {
-    return by_interval ? std::llround(static_cast<double>(k) * output_.snapshot_interval / dt_)
-                       : std::llround(static_cast<double>(k) * total_steps_ / output_.snapshots);
-  };
-  while (snapshots_due < snapshot_count && due_step(snapshots_due + 1) <= step_) {
-    ++snapshots_due;  // a restarted run keeps the schedule of the run it continues
-  }
+  // History, checkpoints and snapshots, told of each step in this order.
+  HistoryObserver history(*this, dir, output_.history_interval);
+  CheckpointObserver checkpoints(*this, dir, output_.checkpoint_interval);
+  SnapshotObserver snapshots(*this, dir);
+  RunObserver* const observers[] = {&history, &checkpoints, &snapshots};
   Outcome outcome = Outcome::Undecided;
   bool extended = total_steps_ > end_steps_ && shot_;
-  long snapshot_step = -1;
-  if (snapshots_on) {
-    snapshot();
-    snapshot_step = step_;
-  }
-  record();
+  for (RunObserver* o : observers) o->start();
   while (step_ < total_steps_) {
     step();
     if (shot_) {
@@ -180,23 +129,8 @@ RunSummary Simulation::run(std::ostream& log) {
       }
     }
     const bool last = step_ == total_steps_;
-    if (step_ % output_.history_interval == 0 || last) record();
-    if (output_.checkpoint_interval > 0 && step_ % output_.checkpoint_interval == 0 && !last) {
-      // collective: every rank writes its block
-      timers_.time("output", [&] { write_checkpoint(dir + "/checkpoint.h5"); });
-    }
-    if (snapshots_on && snapshots_due < snapshot_count && step_ >= due_step(snapshots_due + 1)) {
-      while (snapshots_due < snapshot_count && step_ >= due_step(snapshots_due + 1)) {
-        ++snapshots_due;
-      }
-      snapshot();
-      snapshot_step = step_;
-    }
-    if (last && (extended || by_interval) && snapshots_on && snapshot_step != step_) {
-      // an even schedule was laid out for End Time: the extended end gets its own
-      snapshot();
-      snapshot_step = step_;
-    }
+    const StepEvent event{step_, total_steps_, last, extended};
+    for (RunObserver* o : observers) o->after_step(event);
     progress.update(step_, time_, last, impactor_speed);
   }
   if (shot_ && outcome == Outcome::Undecided) {
@@ -204,7 +138,7 @@ RunSummary Simulation::run(std::ostream& log) {
         << shot_state() << "); it does not count for a ballistic limit. Raise End Time or "
         << "Solver/Maximum Extension" << std::endl;
   }
-  if (writer) history->finish();
+  for (RunObserver* o : observers) o->finish();
   const std::int64_t halo_doubles = comm::sum(partition_.halo.doubles_sent());
   const std::int64_t ghosts = comm::sum(static_cast<std::int64_t>(partition_.ghosts()));
 
@@ -222,6 +156,7 @@ RunSummary Simulation::run(std::ostream& log) {
     s.absorbed_energy = initial_impactor_energy_ - impactor_->kinetic_energy();
     s.peak_force = shot_->peak_force();
   }
+  ScalarField damage("pdimpact::damage", n);
   compute_damage(damage);
   Kokkos::parallel_reduce(
       "pdimpact::max_damage", NodeRange(0, n),
@@ -294,7 +229,7 @@ RunSummary Simulation::run(std::ostream& log) {
         << " ft/s) along its flight, impact " << s.impact_velocity << " m/s ("
         << s.impact_velocity / kFoot << " ft/s)" << std::endl;
   }
-  if (snapshots_on) {
+  if (output_.snapshots > 0 || output_.snapshot_interval > 0) {
     log << "fields: open " << dir << "/fields.xdmf" << (impactor_ ? " and impactor.xdmf" : "")
         << " in ParaView" << std::endl;
   }

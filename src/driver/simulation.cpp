@@ -14,37 +14,23 @@
 #include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/local_model.hpp"
+#include "pdimpact/setup/bond_filter_input.hpp"
 #include "pdimpact/setup/boundary_condition_input.hpp"
 #include "pdimpact/setup/impactor_input.hpp"
 #include "pdimpact/setup/laminate_input.hpp"
 #include "pdimpact/setup/material_input.hpp"
 #include "pdimpact/setup/node_set_input.hpp"
+#include "pdimpact/setup/output_input.hpp"
 #include "pdimpact/setup/region_input.hpp"
 #include "pdimpact/setup/short_range_input.hpp"
 #include "pdimpact/setup/strength_scatter_input.hpp"
+#include "pdimpact/setup/time_control_input.hpp"
 #include "pdimpact/solver/integrator.hpp"
 #include "pdimpact/solver/lamina_bond_model.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 #include "pdimpact/solver/pmb_model.hpp"
 
 namespace pdimpact {
-
-namespace {
-
-std::vector<std::string> split_words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> words;
-  for (std::string w; in >> w;) words.push_back(w);
-  return words;
-}
-
-std::string default_output_directory(const std::string& deck_file) {
-  std::string stem = deck_file.substr(deck_file.find_last_of('/') + 1);
-  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
-  return stem + "_output";
-}
-
-}  // namespace
 
 Simulation::Simulation(const input::Deck& deck)
     : file_(deck.file()),
@@ -117,7 +103,7 @@ Simulation::Simulation(const input::Deck& deck)
   }
   nodes_ = generate_nodes(regions_, file_);
   bonds_ = build_bond_list(nodes_.x, horizon_);
-  read_bond_filters(root.sublist("Bond Filters"));
+  apply_bond_filters(root.sublist("Bond Filters"));
   if (any_laminate) {
     lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
     set_interply_reference(*lamina_, nodes_.x, nodes_.volume, nodes_.count);
@@ -170,30 +156,8 @@ Simulation::Simulation(const input::Deck& deck)
   distribute();
   assemble_bond_models();
 
-  const input::Section out = root.sublist("Output");
-  output_.directory = out.text("Directory");
-  if (output_.directory.empty()) output_.directory = default_output_directory(file_);
-  if (out.has("Snapshots") && out.has("Snapshot Interval")) {
-    out.fail("Snapshot Interval", "give Snapshots or Snapshot Interval, not both");
-  }
-  output_.snapshots = out.has("Snapshots") ? out.integer("Snapshots") : 10;
-  if (out.has("Snapshot Interval")) {
-    output_.snapshot_interval = out.quantity("Snapshot Interval", units::kTime);
-    output_.snapshots = 0;
-  }
-  output_.fields = split_words(out.text("Fields"));
-  for (std::size_t k = 0; k < output_.fields.size(); ++k) {
-    const std::string& f = output_.fields[k];
-    if (f != "displacement" && f != "velocity" && f != "force" && f != "damage") {
-      out.fail("Fields", "unknown field '" + f + "'; valid: displacement, velocity, force, damage");
-    }
-    if (std::find(output_.fields.begin(), output_.fields.begin() + k, f) !=
-        output_.fields.begin() + k) {
-      out.fail("Fields", "'" + f + "' is listed twice");
-    }
-  }
-  output_.history_interval = out.integer("History Interval");
-  output_.progress_interval = out.quantity("Progress Interval", units::kTime);
+  const input::Section solver = root.sublist("Solver");
+  output_ = read_output_settings(root.sublist("Output"), solver, file_);
 
   const int n = nodes_.count;
   u_ = VectorField("pdimpact::u", n);
@@ -206,10 +170,6 @@ Simulation::Simulation(const input::Deck& deck)
     Kokkos::deep_copy(y_previous_, nodes_.x);
   }
 
-  const input::Section solver = root.sublist("Solver");
-  safety_factor_ = solver.real("Safety Factor");
-  output_.stop_when_decided = solver.boolean("Stop When Decided");
-  output_.checkpoint_interval = out.integer("Checkpoint Interval");
   double contact_spring = 0;
   if (root.has_sublist("Impactor")) {
     impactor_ = read_impactor(root.sublist("Impactor"), node_stiffness());
@@ -241,38 +201,11 @@ Simulation::Simulation(const input::Deck& deck)
                                ": a density, modulus or contact stiffness is degenerate (too "
                                "small or too large to compute with)");
   }
-  const double limit = safety_factor_ * stable_dt_;
-  dt_ = limit;
-  if (solver.has("Time Step")) {
-    dt_ = solver.quantity("Time Step", units::kTime);
-    if (dt_ > limit && !solver.boolean("Force Time Step")) {
-      std::ostringstream os;
-      os << units::format(dt_, units::kTime)
-         << " exceeds Safety Factor x stable step = " << safety_factor_ << " x "
-         << units::format(stable_dt_, units::kTime) << " = " << units::format(limit, units::kTime)
-         << (impactor_ ? " (the stable step includes the impactor's contact stiffness)" : "")
-         << "; reduce it, remove it to use the limit, or set Force Time Step to true";
-      solver.fail("Time Step", os.str());
-    }
-  }
-  const long steps = solver.integer("Number of Steps");
-  const bool has_end = solver.has("End Time");
-  if ((steps > 0) == has_end) {
-    solver.fail(has_end ? "Number of Steps" : "End Time",
-                "give exactly one of End Time and Number of Steps");
-  }
-  // A run of no step, or of more than anyone could wait for, is a unit slip or a degenerate
-  // material, not a simulation.
-  constexpr double kMostSteps = 1e10;
-  const double ratio = has_end ? solver.quantity("End Time", units::kTime) / dt_ : steps;
-  if (!(ratio >= 1 - 1e-9) || !(ratio <= kMostSteps)) {
-    std::ostringstream os;
-    os << std::setprecision(3) << "gives " << ratio << " steps of "
-       << units::format(dt_, units::kTime) << "; a run needs at least one and at most "
-       << kMostSteps << " (check the units, the time step and the materials)";
-    solver.fail(has_end ? "End Time" : "Number of Steps", os.str());
-  }
-  total_steps_ = has_end ? static_cast<long>(std::ceil(ratio - 1e-9)) : steps;
+  const TimeControl time =
+      read_time_control(solver, stable_dt_, impactor_.has_value(), output_.stop_when_decided);
+  safety_factor_ = time.safety_factor;
+  dt_ = time.dt;
+  total_steps_ = time.total_steps;
 
   for (const auto& bc : conditions_) {
     if (bc.type == BoundaryCondition::Type::InitialVelocity) {
@@ -300,13 +233,8 @@ Simulation::Simulation(const input::Deck& deck)
                   solver.real("Rest Speed Fraction"));
     initial_impactor_energy_ = impactor_->kinetic_energy();
     end_steps_ = total_steps_;
-    extension_chunk_ = std::max(1L, total_steps_ / 2);
-    // A run of a fixed length (Number of Steps, or Stop When Decided false) is not extended.
-    const double extension = !has_end || !output_.stop_when_decided ? 0.0
-                             : solver.has("Maximum Extension")
-                                 ? solver.quantity("Maximum Extension", units::kTime)
-                                 : 3 * total_steps_ * dt_;
-    max_steps_ = total_steps_ + static_cast<long>(std::ceil(extension / dt_ - 1e-9));
+    extension_chunk_ = time.extension_chunk;
+    max_steps_ = time.max_steps;
   }
 }
 
@@ -386,24 +314,8 @@ void Simulation::note_horizon_beyond_body(const input::Section& discretization) 
   }
 }
 
-void Simulation::read_bond_filters(const input::Section& list) {
-  std::vector<BondFilter> filters;
-  for (const auto& name : list.sublist_names()) {
-    const input::Section f = list.sublist(name);
-    BondFilter filter{name, f.vector3("Corner", units::kLength),
-                      f.vector3("Edge A", units::kLength), f.vector3("Edge B", units::kLength)};
-    const auto& a = filter.edge_a;
-    const auto& b = filter.edge_b;
-    const double aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2],
-                 bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2],
-                 ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    if (!(aa > 0)) f.fail("Edge A", "must not be zero");
-    if (!(bb > 0)) f.fail("Edge B", "must not be zero");
-    if (std::fabs(ab) > 1e-9 * std::sqrt(aa * bb)) {
-      f.fail("Edge B", "must be perpendicular to Edge A (the filter is a rectangle)");
-    }
-    filters.push_back(filter);
-  }
+void Simulation::apply_bond_filters(const input::Section& list) {
+  const std::vector<BondFilter> filters = read_bond_filters(list);
   std::vector<std::int64_t> cut;
   bonds_ = remove_filtered_bonds(bonds_, nodes_.x, filters, cut);
   for (std::size_t k = 0; k < filters.size(); ++k) {

@@ -107,41 +107,10 @@ double total_strain_energy(const BondKernelData& d, int count) {
   return total;
 }
 
-void compute_damage(const BondKernelData& d, const ScalarField& damage, int count) {
-  Kokkos::parallel_for(
-      "pdimpact::damage", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
-        const auto begin = d.offsets(i), end = d.offsets(i + 1);
-        int broken = 0;
-        for (auto b = begin; b < end; ++b) broken += d.broken(b);
-        damage(i) =
-            end > begin ? static_cast<double>(broken) / static_cast<double>(end - begin) : 0.0;
-      });
-}
-
-void compute_damage(const BondKernelData& a, const BondKernelData& b, const ScalarField& damage,
-                    int count) {
-  Kokkos::parallel_for(
-      "pdimpact::damage_of_two", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
-        int broken = 0;
-        for (auto k = a.offsets(i); k < a.offsets(i + 1); ++k) broken += a.broken(k);
-        for (auto k = b.offsets(i); k < b.offsets(i + 1); ++k) broken += b.broken(k);
-        const auto total = (a.offsets(i + 1) - a.offsets(i)) + (b.offsets(i + 1) - b.offsets(i));
-        damage(i) = total > 0 ? static_cast<double>(broken) / static_cast<double>(total) : 0.0;
-      });
-}
-
 void compute_node_bond_stiffness(const BondKernelData& d, const ScalarField& stiffness, int count) {
   Kokkos::parallel_for(
       "pdimpact::node_bond_stiffness", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { stiffness(i) = intact_bond_stiffness(d, i); });
-}
-
-std::int64_t broken_bond_copies(const BondKernelData& d) {
-  std::int64_t count = 0;
-  Kokkos::parallel_reduce(
-      "pdimpact::broken_bonds", Kokkos::RangePolicy<ExecSpace>(0, d.neighbors.extent(0)),
-      KOKKOS_LAMBDA(std::int64_t b, std::int64_t & sum) { sum += d.broken(b); }, count);
-  return count;
 }
 
 double stable_time_step(const BondKernelData& d, const ScalarField& density, int count,

@@ -24,6 +24,8 @@
 #include "pdimpact/material/mixed_model.hpp"
 #include "pdimpact/material/pmb.hpp"
 #include "pdimpact/material/pmb_properties.hpp"
+#include "pdimpact/output/field_writer.hpp"
+#include "pdimpact/output/output_settings.hpp"
 #include "pdimpact/parallel/partition.hpp"
 #include "pdimpact/solver/bond_model.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
@@ -31,17 +33,6 @@
 #include "pdimpact/solver/viscous_step.hpp"
 
 namespace pdimpact {
-
-struct OutputSettings {
-  std::string directory;
-  int snapshots = 10;            // evenly spaced over the run
-  double snapshot_interval = 0;  // [s] instead of `snapshots` where > 0
-  std::vector<std::string> fields;
-  int history_interval = 10;
-  double progress_interval = 5.0;  // wall seconds
-  bool stop_when_decided = true;   // end a shot at perforation or rebound
-  int checkpoint_interval = 0;     // steps between checkpoints; 0: none
-};
 
 struct RunSummary {
   long steps = 0;
@@ -127,6 +118,17 @@ class Simulation {
   double short_range_energy() const;
   const PhaseTimer& timers() const { return timers_; }
   PhaseTimer& timers() { return timers_; }
+  /// The bond models in force order (the first writes the force, the others add theirs).
+  const std::vector<std::unique_ptr<BondModel>>& bond_models() const { return bond_models_; }
+  /// Per owned node the fraction of its bonds (all models') that are broken.
+  void compute_damage(const ScalarField& damage) const;
+  const OutputSettings& output() const { return output_; }
+  /// The nodes as output writes them (all ranks' in global order, collective): positions,
+  /// volumes, material ids (a mixed deck's laminae first, then its PMB materials), regions.
+  output::MeshData output_mesh() const;
+  /// The history's column names and this step's row (collective).
+  std::vector<std::string> history_columns() const;
+  std::vector<double> history_row() const;
   /// Bytes held by node and bond arrays.
   std::size_t node_bytes() const;
   std::size_t bond_bytes() const;
@@ -138,8 +140,6 @@ class Simulation {
   /// deck's PMB part.
   void assemble_bond_models();
   BondModelInput bond_model_input() const;
-  /// Per owned node the fraction of its bonds (all models') that are broken.
-  void compute_damage(const ScalarField& damage) const;
   void compute_forces();
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
@@ -150,7 +150,6 @@ class Simulation {
   double node_stiffness() const;
   /// 1 for each free velocity component of the owned nodes, 0 where a condition holds it.
   VectorField free_components() const;
-  std::vector<double> history_row() const;
   /// Warnings (warnings_) for a region whose lattice spacing is not the Grid Spacing, and for a
   /// horizon larger than the whole body.
   void note_adjusted_spacing(const input::Section& section, const Region& region);
@@ -167,14 +166,14 @@ class Simulation {
   /// A warning when the snapshots could need more than the free space under the output
   /// directory (an upper estimate), else empty.
   std::string output_size_warning() const;
-  /// Leaves the bonds that cross a Bond Filter out of bonds_ (before any calibration).
-  void read_bond_filters(const input::Section& list);
+  /// Leaves the bonds that cross a Bond Filter out of bonds_ (before any calibration); a filter
+  /// that cuts none is an error.
+  void apply_bond_filters(const input::Section& list);
   /// Moves the end of an undecided shot by a chunk, up to Maximum Extension; false when there
   /// is no extension left. Says so on `log` unless it is null.
   bool extend_undecided_shot(std::ostream* log);
   /// The impactor's speed, contact and distance to the exit plane, in words.
   std::string shot_state() const;
-  std::vector<std::string> history_columns() const;
 
   std::string file_;
   std::uint64_t physics_fingerprint_ = 0;  // input/deck_fingerprint.hpp, kept in checkpoints

@@ -45,20 +45,10 @@ void compute_strain_energy_density(const BondKernelData& data, const ScalarField
 /// Total strain energy sum_i W_i V_i [J].
 double total_strain_energy(const BondKernelData& data, int count);
 
-/// Fraction of each node's bonds that are broken.
-void compute_damage(const BondKernelData& data, const ScalarField& damage, int count);
-/// The same over the bonds of two lists together (a mixed deck's lamina and PMB bonds).
-void compute_damage(const BondKernelData& a, const BondKernelData& b, const ScalarField& damage,
-                    int count);
-
 /// Each node's spring stiffness per volume on its intact bonds, sum_j V_j c_ij / |xi_ij|
 /// [N/m^4] (a mixed deck's PMB share of the stable step).
 void compute_node_bond_stiffness(const BondKernelData& data, const ScalarField& stiffness,
                                  int count);
-
-/// Broken stored bonds: each physical bond is stored at both ends, so twice its count over all
-/// ranks (ghost nodes store no bonds).
-std::int64_t broken_bond_copies(const BondKernelData& data);
 
 /// Silling-Askari stable step min_i sqrt(2 rho_i / (sum_j V_j c_ij / |xi_ij| + k / V_i)) [s],
 /// before the safety factor; `node_spring` k [N/m] is a contact spring every node may carry.
