@@ -225,6 +225,7 @@ Simulation::Simulation(const input::Deck& deck)
                            units::format(dt_, units::kTime) + "; lower the Rate Time");
     }
   }
+  assemble_force_terms();
   apply_constraints(0.0);
   compute_forces();
   if (impactor_) {
@@ -404,6 +405,15 @@ void Simulation::assemble_bond_models() {
   }
 }
 
+void Simulation::assemble_force_terms() {
+  const bool body_forces = std::any_of(
+      conditions_.begin(), conditions_.end(),
+      [](const BoundaryCondition& bc) { return bc.type == BoundaryCondition::Type::BodyForce; });
+  if (body_forces) force_terms_.push_back(std::make_unique<BodyForces>(conditions_, node_sets_));
+  if (short_range_) force_terms_.push_back(std::make_unique<ShortRangeTerm>(*short_range_));
+  if (impactor_) force_terms_.push_back(std::make_unique<ImpactorContact>(*impactor_));
+}
+
 BondModelInput Simulation::bond_model_input() const {
   return BondModelInput{nodes_.x, y_, y_previous_, nodes_.volume, nodes_.owned, &partition_.halo};
 }
@@ -438,19 +448,8 @@ void Simulation::compute_forces() {
       bond_models_[k]->compute_forces(in, f_, k > 0);
     }
   });
-  timers_.time("boundary conditions", [&] {
-    for (const auto& bc : conditions_) {
-      if (bc.type == BoundaryCondition::Type::BodyForce) {
-        apply_body_force(bc, node_sets_[bc.node_set], f_, time_);
-      }
-    }
-  });
-  if (short_range_) timers_.time("contact", [&] { short_range_->add_forces(y_, f_); });
-  if (impactor_) {
-    timers_.time("contact", [&] {
-      apply_contact(*impactor_, y_, v_, nodes_.volume, f_, nodes_.owned, nodes_.global_id);
-    });
-  }
+  const ForceInput in{y_, v_, nodes_.volume, nodes_.global_id, nodes_.owned, time_};
+  for (const auto& term : force_terms_) timers_.time(term->phase(), [&] { term->add(in, f_); });
 }
 
 void Simulation::kick_impactor(double h) {

@@ -41,6 +41,14 @@ void apply_body_force(const BoundaryCondition& bc, const NodeSet& set, const Vec
       });
 }
 
+void BodyForces::add(const ForceInput& in, const VectorField& force) {
+  for (const auto& bc : *conditions_) {
+    if (bc.type == BoundaryCondition::Type::BodyForce) {
+      apply_body_force(bc, (*sets_)[bc.node_set], force, in.time);
+    }
+  }
+}
+
 void apply_initial_velocity(const BoundaryCondition& bc, const NodeSet& set, const VectorField& x,
                             const VectorField& v) {
   const auto g = bc.gradient;

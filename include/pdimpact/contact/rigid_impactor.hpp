@@ -7,6 +7,7 @@
 
 #include "pdimpact/contact/impactor_shapes.hpp"
 #include "pdimpact/core/types.hpp"
+#include "pdimpact/solver/force_term.hpp"
 
 namespace pdimpact {
 
@@ -30,5 +31,18 @@ struct RigidImpactor {
 void apply_contact(RigidImpactor& impactor, const VectorField& y, const VectorField& v,
                    const ScalarField& volume, const VectorField& force, int count,
                    const IndexField& global_id);
+
+/// apply_contact as a force term; `impactor` must outlive it.
+class ImpactorContact final : public ForceTerm {
+ public:
+  explicit ImpactorContact(RigidImpactor& impactor) : impactor_(&impactor) {}
+  const char* phase() const override { return "contact"; }
+  void add(const ForceInput& in, const VectorField& force) override {
+    apply_contact(*impactor_, in.y, in.v, in.volume, force, in.owned, in.global_id);
+  }
+
+ private:
+  RigidImpactor* impactor_;
+};
 
 }  // namespace pdimpact

@@ -13,6 +13,7 @@
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/parallel/halo.hpp"
+#include "pdimpact/solver/force_term.hpp"
 
 namespace pdimpact {
 
@@ -64,6 +65,19 @@ class ShortRangeForces {
   BondList pairs_;
   long rebuilds_ = 0;
   std::optional<double> restored_energy_;
+};
+
+/// ShortRangeForces::add_forces as a force term; `forces` must outlive it.
+class ShortRangeTerm final : public ForceTerm {
+ public:
+  explicit ShortRangeTerm(ShortRangeForces& forces) : forces_(&forces) {}
+  const char* phase() const override { return "contact"; }
+  void add(const ForceInput& in, const VectorField& force) override {
+    forces_->add_forces(in.y, force);
+  }
+
+ private:
+  ShortRangeForces* forces_;
 };
 
 }  // namespace pdimpact

@@ -29,6 +29,7 @@
 #include "pdimpact/parallel/partition.hpp"
 #include "pdimpact/solver/bond_model.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
+#include "pdimpact/solver/force_term.hpp"
 #include "pdimpact/solver/pmb_bond_force.hpp"
 #include "pdimpact/solver/viscous_step.hpp"
 
@@ -140,6 +141,9 @@ class Simulation {
   /// deck's PMB part.
   void assemble_bond_models();
   BondModelInput bond_model_input() const;
+  /// The forces besides the bonds', in the order they are added: body forces, short-range
+  /// forces, the impactor's contact.
+  void assemble_force_terms();
   void compute_forces();
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
@@ -219,6 +223,7 @@ class Simulation {
     std::int64_t global = 0;
   };
   std::vector<CheckpointRows> checkpoint_rows_;
+  std::vector<std::unique_ptr<ForceTerm>> force_terms_;  // after the bond models, in order
 
   VectorField u_, v_, y_, f_;
   VectorField y_previous_;  // with a lamina: the positions before this step's drift

@@ -9,6 +9,7 @@
 
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/geometry/node_set.hpp"
+#include "pdimpact/solver/force_term.hpp"
 
 namespace pdimpact {
 
@@ -40,6 +41,18 @@ void apply_velocity_constraint(const BoundaryCondition& bc, const NodeSet& set,
 /// Adds the body force density at `time` to `force`.
 void apply_body_force(const BoundaryCondition& bc, const NodeSet& set, const VectorField& force,
                       double time);
+/// The deck's Body Force conditions as one force term; `conditions` and `sets` must outlive it.
+class BodyForces final : public ForceTerm {
+ public:
+  BodyForces(const std::vector<BoundaryCondition>& conditions, const std::vector<NodeSet>& sets)
+      : conditions_(&conditions), sets_(&sets) {}
+  const char* phase() const override { return "boundary conditions"; }
+  void add(const ForceInput& in, const VectorField& force) override;
+
+ private:
+  const std::vector<BoundaryCondition>* conditions_;
+  const std::vector<NodeSet>* sets_;
+};
 /// Sets the initial velocity field on the condition's nodes.
 void apply_initial_velocity(const BoundaryCondition& bc, const NodeSet& set, const VectorField& x,
                             const VectorField& v);
