@@ -10,9 +10,8 @@
 #include <vector>
 
 #include "deck_text.hpp"
+#include "lamina_test_support.hpp"
 #include "pdimpact/driver/simulation.hpp"
-#include "pdimpact/solver/lamina_forces.hpp"
-#include "pdimpact/solver/pmb_bond_force.hpp"
 
 namespace pdimpact::test {
 namespace {
@@ -61,18 +60,25 @@ std::string bar_deck(Bar bar) {
           list("Output", param("Snapshots", "0", "int")));
 }
 
+/// Forces of bond model k alone (every model: all of them, as the time loop adds them) at the
+/// current positions y, through the BondModel interface [N/m^3].
+VectorField model_forces(const Simulation& sim, int k = -1) {
+  const int n = sim.nodes().count;
+  VectorField f("f", n);
+  const Halo halo;
+  const BondModelInput in{sim.nodes().x, sim.bond_data().y, VectorField(), sim.nodes().volume, n,
+                          &halo};
+  const auto& models = sim.bond_models();
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    if (k < 0 || static_cast<int>(m) == k) models[m]->compute_forces(in, f, k < 0 && m > 0);
+  }
+  return f;
+}
+
 /// Nodal forces F_i = f_i V_i of every bond model at the current positions y.
 std::vector<double> nodal_forces(const Simulation& sim) {
   const int n = sim.nodes().count;
-  VectorField f("f", n);
-  if (sim.lamina()) {
-    compute_lamina_forces(*sim.lamina(), sim.nodes().x, sim.bond_data().y, sim.nodes().volume, f,
-                          n);
-    if (sim.pmb_part()) add_bond_forces(sim.pmb_data(), f, n);
-  } else {
-    compute_bond_forces(sim.bond_data(), f, n);
-  }
-  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), model_forces(sim));
   auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
   std::vector<double> out(3 * n);
   for (int i = 0; i < n; ++i) {
@@ -199,6 +205,75 @@ TEST(MixedDeck, LaminateAndPmbBarsInSeriesSplitTheStrainByTheirStiffness) {
   const double springs = 2 / (1 / laminate.force + 1 / pmb.force);
   std::printf("series bar force %.4g N, springs in series %.4g N\n", series.force, springs);
   EXPECT_NEAR(series.force, springs, 0.05 * springs);
+}
+
+// Each bond model's force is the gradient of its own strain energy, through the BondModel
+// interface: in the series bar under a smooth non-uniform deformation (strains up to 6e-4,
+// below every failure strain), at the laminate node and the PMB node nearest the interface
+// (both carry bonds of both models) and at a node in each half's middle, each direction, the
+// model's force density against -dE_model/dy / V_i by central differences (step 1e-9 m), to
+// 1e-6 of the node's largest force component (the lamina kernels' own test tolerance).
+TEST(MixedDeck, EachBondModelsForceIsTheGradientOfItsEnergy) {
+  const Simulation sim(input::Deck::parse(bar_deck(Bar::Series), "bar.xml", *deck_schema()));
+  ASSERT_EQ(sim.bond_models().size(), 2u);
+  const int n = sim.nodes().count;
+  const double length = 2 * kPartLength * kSpacing;
+  deform(sim, [&](const std::array<double, 3>& p) {
+    const double s = p[0] / length;
+    return std::array<double, 3>{p[0] + 3e-4 * length * s * s, p[1] + 2e-4 * p[1] * s,
+                                 p[2] + 1e-4 * p[2] * (1 + s)};
+  });
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
+  auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().layer);
+  // Nodes on the bar's axis (|y| smallest) and mid-thickness, nearest to x = target in a half.
+  auto node_near = [&](double target, bool laminate) {
+    int best = -1;
+    double best_d = 1e300;
+    for (int i = 0; i < n; ++i) {
+      if ((layer(i) >= 0) != laminate) continue;
+      const double d = std::fabs(x(i, 0) - target) + std::fabs(x(i, 1)) + std::fabs(x(i, 2));
+      if (d < best_d) best_d = d, best = i;
+    }
+    return best;
+  };
+  const int nodes[] = {node_near(0, true), node_near(0, false),
+                       node_near(-0.5 * kPartLength * kSpacing, true),
+                       node_near(0.5 * kPartLength * kSpacing, false)};
+  const Halo halo;
+  for (int k = 0; k < 2; ++k) {
+    const BondModel& model = *sim.bond_models()[k];
+    const VectorField f = model_forces(sim, k);
+    auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+    auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
+    const VectorField y = sim.bond_data().y;
+    auto energy = [&] {
+      const BondModelInput in{sim.nodes().x, y, VectorField(), sim.nodes().volume, n, &halo};
+      return model.strain_energy(in);
+    };
+    for (int node : nodes) {
+      ASSERT_GE(node, 0);
+      double scale = 0;
+      for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
+      if (scale == 0) continue;  // a PMB node has no lamina bonds
+      const double h = 1e-9;
+      for (int d = 0; d < 3; ++d) {
+        auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
+        const double y0 = hy(node, d);
+        hy(node, d) = y0 + h;
+        Kokkos::deep_copy(y, hy);
+        const double up = energy();
+        hy(node, d) = y0 - h;
+        Kokkos::deep_copy(y, hy);
+        const double down = energy();
+        hy(node, d) = y0;
+        Kokkos::deep_copy(y, hy);
+        const double gradient = -(up - down) / (2 * h) / hv(node);
+        std::printf("model %d node %d (layer %d) direction %d: force %.8e, -dE/dy %.8e\n", k, node,
+                    layer(node), d, hf(node, d), gradient);
+        EXPECT_NEAR(hf(node, d), gradient, 1e-6 * scale) << k << " " << node << " " << d;
+      }
+    }
+  }
 }
 
 }  // namespace
