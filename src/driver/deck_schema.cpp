@@ -51,6 +51,7 @@ input::SchemaPtr bond_filter_schema() {
 }
 
 input::SchemaPtr material_schema() {
+  const auto models = material_model_schemas();
   auto material = std::make_shared<input::Schema>(
       "A material, referenced by name from regions (PMB) or laminates (Lamina).");
   material
@@ -58,8 +59,7 @@ input::SchemaPtr material_schema() {
              "XML file (a ParameterList) holding this material's parameters, relative to the "
              "deck's directory, e.g. materials/IM7_8552.xml; parameters given here override it",
              "")
-      .variant("Model", "Constitutive model", {{"PMB", pmb_schema()}, {"Lamina", lamina_schema()}},
-               "PMB");
+      .variant("Model", "Constitutive model", {models.begin(), models.end()}, "PMB");
   return material;
 }
 

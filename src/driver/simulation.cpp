@@ -43,18 +43,10 @@ Simulation::Simulation(const input::Deck& deck)
   grid_spacing_ = disc.quantity("Grid Spacing", units::kLength);
   horizon_ = disc.length_or_grid_multiple("Horizon", grid_spacing_);
 
-  const input::Section materials = root.sublist("Materials");
-  if (materials.sublist_names().empty()) materials.fail("", "the deck defines no material");
-  std::vector<std::string> pmb_names;
-  for (const auto& name : materials.sublist_names()) {
-    const input::Section m = materials.sublist(name);
-    if (m.text("Model") == "Lamina") {
-      laminae_.push_back(read_lamina(m));
-    } else {
-      materials_.push_back(read_pmb(m));
-      pmb_names.push_back(name);
-    }
-  }
+  DeckMaterials deck_materials = read_materials(root.sublist("Materials"));
+  materials_ = std::move(deck_materials.pmb);
+  laminae_ = std::move(deck_materials.laminae);
+  const std::vector<std::string> pmb_names = std::move(deck_materials.pmb_names);
   const input::Section laminates = root.sublist("Laminates");
   for (const auto& name : laminates.sublist_names()) {
     laminates_.push_back(read_laminate(laminates.sublist(name), laminae_));

@@ -168,4 +168,43 @@ LaminaMaterial read_lamina(const input::Section& s) {
   return m;
 }
 
+namespace {
+
+struct MaterialModel {
+  const char* name;
+  input::SchemaPtr (*schema)();
+  void (*read)(const input::Section& s, DeckMaterials& into);
+};
+
+const MaterialModel material_models[] = {
+    {"PMB", pmb_schema,
+     [](const input::Section& s, DeckMaterials& into) {
+       into.pmb.push_back(read_pmb(s));
+       into.pmb_names.push_back(s.name());
+     }},
+    {"Lamina", lamina_schema,
+     [](const input::Section& s, DeckMaterials& into) { into.laminae.push_back(read_lamina(s)); }},
+};
+
+}  // namespace
+
+std::vector<std::pair<std::string, input::SchemaPtr>> material_model_schemas() {
+  std::vector<std::pair<std::string, input::SchemaPtr>> choices;
+  for (const MaterialModel& m : material_models) choices.emplace_back(m.name, m.schema());
+  return choices;
+}
+
+DeckMaterials read_materials(const input::Section& materials) {
+  if (materials.sublist_names().empty()) materials.fail("", "the deck defines no material");
+  DeckMaterials out;
+  for (const auto& name : materials.sublist_names()) {
+    const input::Section m = materials.sublist(name);
+    const std::string model = m.text("Model");  // validated: one of the registry's names
+    for (const MaterialModel& entry : material_models) {
+      if (model == entry.name) entry.read(m, out);
+    }
+  }
+  return out;
+}
+
 }  // namespace pdimpact
