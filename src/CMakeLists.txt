@@ -42,6 +42,7 @@ add_library(pdimpact_core
   output/history_writer.cpp
   setup/material_input.cpp
   setup/laminate_input.cpp
+  setup/region_shape.cpp
   setup/region_input.cpp
   setup/node_set_input.cpp
   setup/boundary_condition_input.cpp
