@@ -52,12 +52,13 @@ add_library(pdimpact_core
   setup/time_control_input.cpp
   setup/output_input.cpp
   setup/bond_filter_input.cpp
+  setup/memory_estimate.cpp
+  setup/model_description.cpp
   driver/deck_schema.cpp
   driver/simulation.cpp
   driver/run.cpp
   driver/run_observers.cpp
   driver/probit_fit.cpp
-  driver/memory_estimate.cpp
   driver/progress.cpp
   driver/check_report.cpp
   driver/checkpoint.cpp

@@ -8,7 +8,6 @@
 
 #include "pdimpact/contact/impactor_path.hpp"
 #include "pdimpact/core/error.hpp"
-#include "pdimpact/driver/memory_estimate.hpp"
 #include "pdimpact/family/bond_filter.hpp"
 #include "pdimpact/input/deck_fingerprint.hpp"
 #include "pdimpact/material/strength_scatter.hpp"
@@ -17,11 +16,10 @@
 #include "pdimpact/setup/bond_filter_input.hpp"
 #include "pdimpact/setup/boundary_condition_input.hpp"
 #include "pdimpact/setup/impactor_input.hpp"
-#include "pdimpact/setup/laminate_input.hpp"
-#include "pdimpact/setup/material_input.hpp"
+#include "pdimpact/setup/memory_estimate.hpp"
+#include "pdimpact/setup/model_description.hpp"
 #include "pdimpact/setup/node_set_input.hpp"
 #include "pdimpact/setup/output_input.hpp"
-#include "pdimpact/setup/region_input.hpp"
 #include "pdimpact/setup/short_range_input.hpp"
 #include "pdimpact/setup/strength_scatter_input.hpp"
 #include "pdimpact/setup/time_control_input.hpp"
@@ -37,62 +35,18 @@ Simulation::Simulation(const input::Deck& deck)
       physics_fingerprint_(input::deck_fingerprint(deck.list())),
       deck_xml_(deck.to_xml()) {
   const input::Section root = deck.root();
-  title_ = root.text("Title");
-
-  const input::Section disc = root.sublist("Discretization");
-  grid_spacing_ = disc.quantity("Grid Spacing", units::kLength);
-  horizon_ = disc.length_or_grid_multiple("Horizon", grid_spacing_);
-
-  DeckMaterials deck_materials = read_materials(root.sublist("Materials"));
-  materials_ = std::move(deck_materials.pmb);
-  laminae_ = std::move(deck_materials.laminae);
-  const std::vector<std::string> pmb_names = std::move(deck_materials.pmb_names);
-  const input::Section laminates = root.sublist("Laminates");
-  for (const auto& name : laminates.sublist_names()) {
-    laminates_.push_back(read_laminate(laminates.sublist(name), laminae_));
-  }
-
-  const input::Section regions = root.sublist("Regions");
-  if (regions.sublist_names().empty()) regions.fail("", "the deck defines no region");
-  for (const auto& name : regions.sublist_names()) {
-    const input::Section r = regions.sublist(name);
-    for (const auto& lamina : laminae_) {
-      if (r.text("Material") == lamina.name) {
-        r.fail("Material", "'" + lamina.name +
-                               "' is a Lamina material: use it through a laminate, in a region "
-                               "with Shape = Laminate");
-      }
-    }
-    regions_.push_back(read_region(r, pmb_names, laminates_, regions_, grid_spacing_));
-    note_adjusted_spacing(r, regions_.back());
-    for (int d = 0; d < 3; ++d) {
-      if (!(horizon_ > regions_.back().spacing[d])) {
-        std::ostringstream os;
-        os << "horizon " << units::format(horizon_, units::kLength)
-           << " must be larger than the lattice spacing "
-           << units::format(regions_.back().spacing[d], units::kLength) << " of region '" << name
-           << "' (axis "
-           << "xyz"[d] << ")";
-        disc.fail("Horizon", os.str());
-      }
-    }
-  }
-  note_horizon_beyond_body(disc);
-  bool any_laminate = false, any_pmb = false;
-  for (const auto& r : regions_) (r.laminate >= 0 ? any_laminate : any_pmb) = true;
-  if (any_laminate && any_pmb) resolve_interface_materials(regions, pmb_names);
-  memory_estimate_ = estimate_memory(regions_, horizon_);
-  memory_limit_ = memory_limit_bytes(disc.integer("Memory Limit MiB"));
-  if (memory_limit_ > 0 && memory_estimate_.bytes > memory_limit_) {
-    std::ostringstream os;
-    os << std::setprecision(3) << "the model would need about "
-       << memory_estimate_.bytes / (1 << 30) << " GiB per rank (" << memory_estimate_.nodes
-       << " nodes, " << memory_estimate_.stored_bonds << " stored bonds at set-up), more than the "
-       << memory_limit_ / (1 << 30)
-       << " GiB it may use; coarsen the Grid Spacing, shrink the regions or the Horizon, or set "
-          "Memory Limit MiB if more memory is really there";
-    disc.fail("Memory Limit MiB", os.str());
-  }
+  ModelDescription model = describe_model(root);
+  title_ = std::move(model.title);
+  grid_spacing_ = model.grid_spacing;
+  horizon_ = model.horizon;
+  materials_ = std::move(model.materials);
+  laminae_ = std::move(model.laminae);
+  laminates_ = std::move(model.laminates);
+  regions_ = std::move(model.regions);
+  warnings_ = std::move(model.warnings);
+  memory_estimate_ = model.memory_estimate;
+  memory_limit_ = model.memory_limit;
+  const bool any_laminate = model.any_laminate, any_pmb = model.any_pmb;
   nodes_ = generate_nodes(regions_, file_);
   bonds_ = build_bond_list(nodes_.x, horizon_);
   apply_bond_filters(root.sublist("Bond Filters"));
@@ -231,22 +185,6 @@ Simulation::Simulation(const input::Deck& deck)
   }
 }
 
-void Simulation::resolve_interface_materials(const input::Section& regions,
-                                             const std::vector<std::string>& pmb_names) {
-  for (Region& r : regions_) {
-    if (r.laminate < 0 || r.interface_material >= 0) continue;
-    if (pmb_names.size() != 1) {
-      std::string names;
-      for (const auto& n : pmb_names) names += (names.empty() ? "'" : ", '") + n + "'";
-      regions.sublist(r.name).fail(
-          "Interface Material", "the deck bonds PMB regions to this laminate region and has " +
-                                    std::to_string(pmb_names.size()) + " PMB materials (" + names +
-                                    "): name the one whose constants the bonds between them take");
-    }
-    r.interface_material = 0;
-  }
-}
-
 void Simulation::fit_noodle_spacing() {
   // A noodle node sits closer to the laminates' nodes than their lattice spacings; its spacing
   // (the short-range contact distance's scale) must not exceed that, or the reference state
@@ -266,44 +204,6 @@ void Simulation::fit_noodle_spacing() {
     if (!regions_[r].is_noodle()) continue;
     for (int d = 1; d < 3; ++d)
       regions_[r].spacing[d] = std::min(regions_[r].spacing[d], nearest[r]);
-  }
-}
-
-void Simulation::note_adjusted_spacing(const input::Section& section, const Region& region) {
-  // An extent within 1 % of a whole number of spacings is accepted with the lattice spacing
-  // that fills it; say so where that is not the Grid Spacing. Through the thickness a Plate with
-  // Layers and a laminate have their own spacing by design.
-  if (region.is_noodle()) return;  // its section's lattice is its own by design
-  const bool own_thickness_spacing =
-      region.laminate >= 0 || (section.text("Shape") == "Plate" && section.integer("Layers") > 0);
-  for (int d = 0; d < (own_thickness_spacing ? 2 : 3); ++d) {
-    const double h = region.spacing[d];
-    if (std::fabs(h - grid_spacing_) <= 1e-9 * grid_spacing_) continue;
-    std::ostringstream os;
-    os << std::setprecision(4) << section.path() << ": its extent along "
-       << "xyz"[d] << " is " << region.counts[d] << " spacings of "
-       << units::format(h, units::kLength) << ", not of the Grid Spacing "
-       << units::format(grid_spacing_, units::kLength) << " (" << std::showpos
-       << 100 * (h / grid_spacing_ - 1) << std::noshowpos << " %)";
-    warnings_.push_back(os.str());
-  }
-}
-
-void Simulation::note_horizon_beyond_body(const input::Section& discretization) {
-  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const Region& r : regions_) {
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min(lo[d], r.lower[d]);
-      hi[d] = std::max(hi[d], r.lower[d] + r.extent(d));
-    }
-  }
-  const double largest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (horizon_ > largest) {
-    warnings_.push_back(discretization.path_of("Horizon") + ": the horizon " +
-                        units::format(horizon_, units::kLength) +
-                        " is larger than the whole body (its largest extent " +
-                        units::format(largest, units::kLength) +
-                        "): every node bonds to almost every other, and no part is bulk");
   }
 }
 

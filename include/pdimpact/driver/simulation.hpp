@@ -12,7 +12,6 @@
 #include "pdimpact/contact/short_range_forces.hpp"
 #include "pdimpact/contact/shot_outcome.hpp"
 #include "pdimpact/core/phase_timer.hpp"
-#include "pdimpact/driver/memory_estimate.hpp"
 #include "pdimpact/family/bond_list.hpp"
 #include "pdimpact/geometry/node_set.hpp"
 #include "pdimpact/geometry/nodes.hpp"
@@ -27,6 +26,7 @@
 #include "pdimpact/output/field_writer.hpp"
 #include "pdimpact/output/output_settings.hpp"
 #include "pdimpact/parallel/partition.hpp"
+#include "pdimpact/setup/memory_estimate.hpp"
 #include "pdimpact/solver/bond_model.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
 #include "pdimpact/solver/force_term.hpp"
@@ -154,17 +154,9 @@ class Simulation {
   double node_stiffness() const;
   /// 1 for each free velocity component of the owned nodes, 0 where a condition holds it.
   VectorField free_components() const;
-  /// Warnings (warnings_) for a region whose lattice spacing is not the Grid Spacing, and for a
-  /// horizon larger than the whole body.
-  void note_adjusted_spacing(const input::Section& section, const Region& region);
-  /// A mixed deck: each laminate region without an Interface Material takes the deck's only
-  /// PMB material; with several, the region must name one.
   /// Hat Noodle regions: their spacing across is at most their nodes' nearest neighbour
   /// distance (the short-range contact distance scales with it).
   void fit_noodle_spacing();
-  void resolve_interface_materials(const input::Section& regions,
-                                   const std::vector<std::string>& pmb_names);
-  void note_horizon_beyond_body(const input::Section& discretization);
   /// Refuses an impactor that overlaps the target at t = 0 or whose path misses it.
   void check_impactor_path(const input::Section& impactor) const;
   /// A warning when the snapshots could need more than the free space under the output

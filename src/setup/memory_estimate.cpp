@@ -1,4 +1,4 @@
-#include "pdimpact/driver/memory_estimate.hpp"
+#include "pdimpact/setup/memory_estimate.hpp"
 
 #include <algorithm>
 #include <cmath>
