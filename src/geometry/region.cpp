@@ -25,9 +25,11 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
       }
     }
   }
+  double total_real = 0;
+  for (const auto& r : regions) total_real += r.node_count_real();
+  if (!(total_real < 2147483648.0)) throw InputError(file, "Regions", "more than 2^31 nodes");
   long long total = 0;
   for (const auto& r : regions) total += r.node_count();
-  if (total > 0x7fffffffLL) throw InputError(file, "Regions", "more than 2^31 nodes");
   Nodes nodes;
   nodes.count = static_cast<int>(total);
   nodes.owned = nodes.count;

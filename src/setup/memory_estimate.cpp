@@ -24,7 +24,7 @@ constexpr int kMostOffsets = 150;
 MemoryEstimate estimate_memory(const std::vector<Region>& regions, double horizon) {
   MemoryEstimate e;
   for (const Region& r : regions) {
-    const double n = static_cast<double>(r.node_count());
+    const double n = r.node_count_real();
     // A hat's second lattice axis runs along its profile, sampled at the in-plane spacing.
     const double spacing[3] = {r.spacing[0], r.hat() ? r.spacing[0] : r.spacing[1], r.spacing[2]};
     const double counts[3] = {double(r.counts[0]), r.hat() ? double(r.profile.size()) : r.counts[1],

@@ -8,6 +8,12 @@ namespace pdimpact::region_input {
 
 int whole_count(const input::Section& s, const std::string& name, double extent, double h) {
   const double n = extent / h;
+  if (!(n < kMostNodesAlong)) {
+    std::ostringstream os;
+    os << "extent " << units::format(extent, units::kLength) << " is " << n
+       << " grid spacings; a model holds fewer than 2^31 nodes in all";
+    s.fail(name, os.str());
+  }
   const long long rounded = std::llround(n);
   if (rounded < 1 || std::fabs(n - rounded) > 0.01 * n) {
     std::ostringstream os;

@@ -57,6 +57,8 @@ struct Region {
     return rotated() ? static_cast<long long>(rotated_points.size()) : 1LL * counts[0] * counts[1];
   }
   long long node_count() const { return nodes_per_layer() * counts[2]; }
+  /// The same in floating point, which cannot overflow (for size checks before generating).
+  double node_count_real() const { return static_cast<double>(nodes_per_layer()) * counts[2]; }
   /// Size along axis d [m].
   double extent(int d) const {
     if (hat()) return d == 2 ? hat_height : plate_size[d];

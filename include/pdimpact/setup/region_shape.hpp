@@ -25,7 +25,11 @@ namespace region_input {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Nodes along an extent: it must be a whole number of spacings h within 1 %.
+/// More nodes along one axis than a model may hold (node indices are int).
+constexpr double kMostNodesAlong = 2147483647.0;
+
+/// Nodes along an extent: it must be a whole number of spacings h within 1 %, and fewer than
+/// kMostNodesAlong.
 int whole_count(const input::Section& s, const std::string& name, double extent, double h);
 /// Center, Length and Width of a plate in the x-y plane (Plate, Laminate).
 input::Schema& in_plane(input::Schema& s);

@@ -3,6 +3,7 @@
 // own number of node layers through the thickness.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "pdimpact/setup/region_shape.hpp"
 
@@ -30,6 +31,10 @@ struct PlateRegion {
     r.counts[0] = region_input::whole_count(s, "Length", extent[0], c.grid_spacing);
     r.counts[1] = region_input::whole_count(s, "Width", extent[1], c.grid_spacing);
     const int layers = s.integer("Layers");
+    if (layers == 0 && !(extent[2] / c.grid_spacing < region_input::kMostNodesAlong)) {
+      s.fail("Thickness", "is " + std::to_string(extent[2] / c.grid_spacing) +
+                              " grid spacings; a model holds fewer than 2^31 nodes in all");
+    }
     r.counts[2] = layers > 0
                       ? layers
                       : static_cast<int>(std::max(1LL, std::llround(extent[2] / c.grid_spacing)));
