@@ -51,14 +51,15 @@ inline double max_lamina_force(const Simulation& sim) {
   return m;
 }
 
-/// Forces `f` (computed by compute_lamina_forces on the current `y`) at `node`, each direction,
-/// to 1e-6 of the node's largest force component (difference step 1e-9 m).
-inline void expect_force_is_energy_gradient(const LaminaModel& lam, const Nodes& nodes,
-                                            const VectorField& y, const VectorField& f, int node) {
+/// Force densities `f` (computed on the current `y`) at `node`, each direction, against
+/// -dE/dy / V_i of `energy()` (the total energy at the current y) by central differences (step
+/// 1e-9 m), to 1e-6 of the node's largest force component.
+template <class Energy>
+void expect_force_is_gradient_of(Energy energy, const ScalarField& volume, const VectorField& y,
+                                 const VectorField& f, int node) {
   ASSERT_GE(node, 0);
   auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.volume);
-  auto energy = [&] { return lamina_strain_energy(lam, nodes.x, y, nodes.volume, nodes.count); };
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), volume);
   const double h = 1e-9;
   double scale = 0;
   for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
@@ -78,6 +79,14 @@ inline void expect_force_is_energy_gradient(const LaminaModel& lam, const Nodes&
                 gradient_force);
     EXPECT_NEAR(hf(node, d), gradient_force, 1e-6 * scale) << node << " " << d;
   }
+}
+
+/// The same for forces computed by compute_lamina_forces and the lamina strain energy.
+inline void expect_force_is_energy_gradient(const LaminaModel& lam, const Nodes& nodes,
+                                            const VectorField& y, const VectorField& f, int node) {
+  expect_force_is_gradient_of(
+      [&] { return lamina_strain_energy(lam, nodes.x, y, nodes.volume, nodes.count); },
+      nodes.volume, y, f, node);
 }
 
 }  // namespace pdimpact::test

@@ -6,6 +6,7 @@
 // in series: eps_laminate / eps_PMB = E_PMB / E_laminate, here about 1/3.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -244,7 +245,6 @@ TEST(MixedDeck, EachBondModelsForceIsTheGradientOfItsEnergy) {
     const BondModel& model = *sim.bond_models()[k];
     const VectorField f = model_forces(sim, k);
     auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-    auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().volume);
     const VectorField y = sim.bond_data().y;
     auto energy = [&] {
       const BondModelInput in{sim.nodes().x, y, VectorField(), sim.nodes().volume, n, &halo};
@@ -252,26 +252,11 @@ TEST(MixedDeck, EachBondModelsForceIsTheGradientOfItsEnergy) {
     };
     for (int node : nodes) {
       ASSERT_GE(node, 0);
-      double scale = 0;
-      for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(hf(node, d)));
-      if (scale == 0) continue;  // a PMB node has no lamina bonds
-      const double h = 1e-9;
-      for (int d = 0; d < 3; ++d) {
-        auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
-        const double y0 = hy(node, d);
-        hy(node, d) = y0 + h;
-        Kokkos::deep_copy(y, hy);
-        const double up = energy();
-        hy(node, d) = y0 - h;
-        Kokkos::deep_copy(y, hy);
-        const double down = energy();
-        hy(node, d) = y0;
-        Kokkos::deep_copy(y, hy);
-        const double gradient = -(up - down) / (2 * h) / hv(node);
-        std::printf("model %d node %d (layer %d) direction %d: force %.8e, -dE/dy %.8e\n", k, node,
-                    layer(node), d, hf(node, d), gradient);
-        EXPECT_NEAR(hf(node, d), gradient, 1e-6 * scale) << k << " " << node << " " << d;
-      }
+      const double largest =
+          std::max({std::fabs(hf(node, 0)), std::fabs(hf(node, 1)), std::fabs(hf(node, 2))});
+      if (largest == 0) continue;  // a PMB node has no lamina bonds
+      std::printf("model %d, node %d (layer %d):\n", k, node, layer(node));
+      expect_force_is_gradient_of(energy, sim.nodes().volume, y, f, node);
     }
   }
 }
