@@ -321,17 +321,6 @@ BondKernelData Simulation::bond_data() const {
                         bonds_.broken};
 }
 
-BondKernelData Simulation::pmb_data() const {
-  return BondKernelData{y_,
-                        nodes_.volume,
-                        pmb_part_->constants.stiffness,
-                        pmb_part_->constants.critical_stretch,
-                        pmb_part_->bonds.offsets,
-                        pmb_part_->bonds.neighbors,
-                        pmb_part_->bonds.inv_length,
-                        pmb_part_->bonds.broken};
-}
-
 void Simulation::compute_forces() {
   timers_.time("halo exchange", [&] { partition_.halo.exchange(y_); });
   timers_.time("bond forces", [&] {

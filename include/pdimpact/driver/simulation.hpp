@@ -90,9 +90,6 @@ class Simulation {
   std::array<double, 3> linear_momentum() const;
   std::int64_t broken_bonds() const;
   BondKernelData bond_data() const;
-  /// A mixed deck's PMB bonds (nullptr otherwise) and their kernel data.
-  const PmbPart* pmb_part() const { return pmb_part_ ? &*pmb_part_ : nullptr; }
-  BondKernelData pmb_data() const;
 
   /// This rank's nodes (owned, then ghosts) and bonds; the whole model on one rank.
   const Nodes& nodes() const { return nodes_; }
