@@ -132,6 +132,17 @@ struct LaminaView {
   KOKKOS_INLINE_FUNCTION void layer_normal(int i, double n[3]) const {
     for (int d = 0; d < 3; ++d) n[d] = m.layer(i, layer_frame::kN + d);
   }
+  /// One past the last of node i's in-layer bonds from b on to b's neighbour. A mixed layer
+  /// stores a fibre and a matrix bond to each neighbour, next to each other, with the same
+  /// reference data: the control's passes visit the neighbour once, weighted by how many of
+  /// them count (w = V_j / |xi| each).
+  KOKKOS_INLINE_FUNCTION std::int64_t neighbour_end(int i, std::int64_t b) const {
+    const auto end = m.interply_begin(i);
+    const int j = m.bonds.neighbors(b);
+    auto next = b + 1;
+    while (next < end && m.bonds.neighbors(next) == j) ++next;
+    return next;
+  }
   /// The fitted datum of bond b: its transverse component n . Y less the reference state's
   /// residual (zero on flat layers), so that a curved reference layer fits exactly.
   KOKKOS_INLINE_FUNCTION double transverse(std::int64_t b, const double n[3],
@@ -159,12 +170,15 @@ struct LaminaView {
     double n[3], M[layer_fit::kMoments] = {}, q[layer_fit::kTerms] = {}, a[layer_fit::kTerms];
     double zy[3] = {0, 0, 0}, py[layer_fit::kTerms][3] = {};
     layer_normal(i, n);
-    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
-      if (m.bonds.broken(b)) continue;
+    for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
+      next = neighbour_end(i, b);
+      double count = 0;
+      for (auto c = b; c < next; ++c) count += !m.bonds.broken(c);
+      if (count == 0) continue;
       const int j = m.bonds.neighbors(b);
       double P[layer_fit::kTerms], Y[3];
       fit_terms(i, j, P, Y);
-      const double w = volume(j) * m.bonds.inv_length(b), z = transverse(b, n, Y);
+      const double w = count * volume(j) * m.bonds.inv_length(b), z = transverse(b, n, Y);
       if (refactor)
         layer_fit::accumulate(w, P, z, M, q);
       else
@@ -201,8 +215,11 @@ struct LaminaView {
     const double ci = control_modulus(i);
     double ni[3], f[3] = {0, 0, 0};
     layer_normal(i, ni);
-    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
-      if (m.bonds.broken(b) == 1) continue;
+    for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
+      next = neighbour_end(i, b);
+      double count = 0;
+      for (auto c = b; c < next; ++c) count += m.bonds.broken(c) != 1;
+      if (count == 0) continue;
       const int j = m.bonds.neighbors(b);
       double P[layer_fit::kTerms], Y[3], nj[3];
       fit_terms(i, j, P, Y);
@@ -212,7 +229,7 @@ struct LaminaView {
       P[1] = -P[1];
       const double r_ji =
           layer_fit::residual(&m.fit(j, 0), P, -layer_frame::dot3(nj, Y) - m.fit_reference(b, 1));
-      const double w = volume(j) * m.bonds.inv_length(b), a = w * ci * r_ij,
+      const double w = count * volume(j) * m.bonds.inv_length(b), a = w * ci * r_ij,
                    c = w * control_modulus(j) * r_ji;
       for (int d = 0; d < 3; ++d) f[d] += a * ni[d] - c * nj[d];
     }
@@ -231,13 +248,18 @@ struct LaminaView {
     const double* a = &m.fit(i, 0);
     double n[3], sum = 0, trace = 0;
     layer_normal(i, n);
-    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
-      const std::uint8_t state = m.bonds.broken(b);
-      if (state == 1 || (state == kBreaking && !with_breaking)) continue;
+    for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
+      next = neighbour_end(i, b);
+      double count = 0;
+      for (auto c = b; c < next; ++c) {
+        const std::uint8_t state = m.bonds.broken(c);
+        count += !(state == 1 || (state == kBreaking && !with_breaking));
+      }
+      if (count == 0) continue;
       double P[layer_fit::kTerms], Y[3];
       fit_terms(i, m.bonds.neighbors(b), P, Y);
       const double r = layer_fit::residual(a, P, transverse(b, n, Y));
-      const double w = volume(m.bonds.neighbors(b)) * m.bonds.inv_length(b);
+      const double w = count * volume(m.bonds.neighbors(b)) * m.bonds.inv_length(b);
       sum += w * r * r;
       for (int k = 0; k < layer_fit::kTerms; ++k) trace += w * P[k] * P[k];
     }

@@ -67,6 +67,27 @@ std::vector<double> exponential_coefficients(double x, int n) {
   return c;
 }
 
+/// The worst relative error in the per-step decay 1 - p(s) of the series c (its constant term
+/// left out: corrected so that p(0) = 1) against 1 - exp(-dt s), over s in (0, lambda]. With
+/// t = -cos(theta), (-1)^k - T_k(t) = (-1)^k 2 sin^2(k theta / 2), so both decays are summed
+/// without cancellation near s = 0, where they vanish.
+double decay_error(const std::vector<double>& c, int terms, double x) {
+  const int samples = std::max(256, 8 * terms);
+  double worst = 0;
+  for (int q = 1; q <= samples; ++q) {
+    const double theta = 3.14159265358979323846 * q / samples;
+    double decay = 0;
+    for (int k = 1; k < terms; ++k) {
+      const double half = std::sin(0.5 * k * theta);
+      decay += (k % 2 ? -2.0 : 2.0) * c[k] * half * half;
+    }
+    const double half = std::sin(0.5 * theta);
+    const double exact = -std::expm1(-2 * x * half * half);
+    worst = std::max(worst, std::fabs(decay - exact) / exact);
+  }
+  return worst;
+}
+
 }  // namespace
 
 ChebyshevExponential chebyshev_exponential(double x, double tolerance) {
@@ -74,14 +95,11 @@ ChebyshevExponential chebyshev_exponential(double x, double tolerance) {
   const int n = std::min(kMostTerms + 1, 40 + static_cast<int>(2 * std::sqrt(40.0 * x)));
   ChebyshevExponential series;
   series.exponential = exponential_coefficients(x, n);
-  double tail = 0;
-  int terms = n;
-  while (terms > 1 && tail + std::fabs(series.exponential[terms - 1]) < tolerance) {
-    tail += std::fabs(series.exponential[--terms]);
-  }
-  if (terms >= kMostTerms) {
-    throw std::invalid_argument("the rate term needs more than " + std::to_string(kMostTerms) +
-                                " terms per step");
+  int terms = 2;
+  while (terms < n && decay_error(series.exponential, terms, x) > tolerance) ++terms;
+  if (terms >= std::min(n, kMostTerms)) {
+    throw std::invalid_argument("the rate term needs more than " +
+                                std::to_string(std::min(n, kMostTerms) - 1) + " terms per step");
   }
   series.exponential.resize(terms);
   // The mean over the step, integral_0^1 exp(-theta x (1 + t)) d theta, term by term.
@@ -103,9 +121,49 @@ ChebyshevExponential chebyshev_exponential(double x, double tolerance) {
   return series;
 }
 
+DashpotList merge_dashpots(const LaminaModel& model) {
+  const int n = model.owned;
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.offsets);
+  const auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.neighbors);
+  std::vector<std::int64_t> node_begin(n + 1, 0), first;
+  std::vector<int> ends;
+  first.reserve(neighbors.extent(0) + 1);
+  ends.reserve(neighbors.extent(0));
+  for (int i = 0; i < n; ++i) {
+    node_begin[i] = static_cast<std::int64_t>(ends.size());
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+      // Two merge at most: then both ends' sums are the same whatever the order of their terms.
+      const bool joins = b > offsets(i) && neighbors(b) == ends.back() && first.back() == b - 1;
+      if (joins) continue;
+      first.push_back(b);
+      ends.push_back(neighbors(b));
+    }
+  }
+  node_begin[n] = static_cast<std::int64_t>(ends.size());
+  first.push_back(n > 0 ? offsets(n) : 0);
+  DashpotList list;
+  list.offsets = OffsetField("pdimpact::dashpot_offsets", n + 1);
+  list.first_bond = OffsetField("pdimpact::dashpot_first_bond", first.size());
+  list.neighbors = IndexField("pdimpact::dashpot_neighbors", ends.size());
+  const auto copy = [](const auto& values, const auto& view) {
+    auto host = Kokkos::create_mirror_view(view);
+    for (std::size_t q = 0; q < values.size(); ++q) host(q) = values[q];
+    Kokkos::deep_copy(view, host);
+  };
+  copy(node_begin, list.offsets);
+  copy(first, list.first_bond);
+  copy(ends, list.neighbors);
+  return list;
+}
+
 ViscousStep::ViscousStep(const LaminaModel& model, const ScalarField& density,
                          const ScalarField& volume, const VectorField& free, double dt)
-    : model_(model), density_(density), volume_(volume), free_(free), dt_(dt) {
+    : model_(model),
+      list_(merge_dashpots(model)),
+      density_(density),
+      volume_(volume),
+      free_(free),
+      dt_(dt) {
   const LaminaModel m = model;
   const int owned = m.owned;
   double lambda = 0;
@@ -129,39 +187,43 @@ ViscousStep::ViscousStep(const LaminaModel& model, const ScalarField& density,
   for (VectorField* w : {&previous_, &current_, &next_, &result_, &mean_, &mean_force_}) {
     *w = VectorField("pdimpact::viscous_scratch", rows);
   }
-  dashpot_ = DashpotField("pdimpact::viscous_dashpots", m.bonds.neighbors.extent(0));
+  dashpot_ = DashpotField("pdimpact::viscous_dashpots", list_.count());
 }
 
 void ViscousStep::set_dashpots(const VectorField& y) const {
-  // Per stored bond: sqrt(tau c (1 - d) / |xi|) e (0 when broken), so that the force of bond b
-  // on node i per its volume is V_j (s_b . (w_j - w_i)) s_b.
+  // Per dashpot: sqrt(sum over its intact bonds of tau c (1 - d) / |xi|) e, so that its force
+  // on node i per its volume is V_j (s . (w_j - w_i)) s.
   const LaminaModel m = model_;
+  const DashpotList list = list_;
   const DashpotField s = dashpot_;
   Kokkos::parallel_for(
       "pdimpact::viscous_dashpots", NodeRange(0, m.owned), KOKKOS_LAMBDA(int i) {
-        for (auto b = m.bonds.offsets(i); b < m.bonds.offsets(i + 1); ++b) {
-          const int j = m.bonds.neighbors(b);
+        for (auto p = list.offsets(i); p < list.offsets(i + 1); ++p) {
+          const int j = list.neighbors(p);
+          double g = 0;
+          for (auto b = list.first_bond(p); b < list.first_bond(p + 1); ++b) {
+            // A softening interply pair's dashpot softens with it (interply_damage is 0 else).
+            if (!m.bonds.broken(b))
+              g += (1 - m.interply_damage(b)) * dashpot_coefficient(m, i, j, b);
+          }
           const double e0 = y(j, 0) - y(i, 0), e1 = y(j, 1) - y(i, 1), e2 = y(j, 2) - y(i, 2);
           const double r2 = e0 * e0 + e1 * e1 + e2 * e2;
-          const double g = dashpot_coefficient(m, i, j, b);
-          // A softening interply pair's dashpot softens with it (interply_damage is 0 else).
-          const double keep = 1 - m.interply_damage(b);
-          const double scale = m.bonds.broken(b) || !(r2 > 0) ? 0.0 : sqrt_(keep * g / r2);
-          s(b, 0) = static_cast<float>(scale * e0);
-          s(b, 1) = static_cast<float>(scale * e1);
-          s(b, 2) = static_cast<float>(scale * e2);
+          const double scale = r2 > 0 ? sqrt_(g / r2) : 0.0;
+          s(p, 0) = static_cast<float>(scale * e0);
+          s(p, 1) = static_cast<float>(scale * e1);
+          s(p, 2) = static_cast<float>(scale * e2);
         }
       });
 }
 
 void ViscousStep::force(const VectorField& w, const VectorField& out) const {
-  const LaminaModel m = model_;
+  const DashpotList list = list_;
   const DashpotField s = dashpot_;
   const ScalarField volume = volume_;
   Kokkos::parallel_for(
-      "pdimpact::viscous_forces", NodeRange(0, m.owned), KOKKOS_LAMBDA(int i) {
+      "pdimpact::viscous_forces", NodeRange(0, model_.owned), KOKKOS_LAMBDA(int i) {
         double f[3];
-        dashpot_force(m, s, volume, w, i, f);
+        dashpot_force(list, s, volume, w, i, f);
         for (int d = 0; d < 3; ++d) out(i, d) = f[d];
       });
 }
@@ -169,8 +231,8 @@ void ViscousStep::force(const VectorField& w, const VectorField& out) const {
 void ViscousStep::apply(const VectorField& y, const VectorField& v, const Halo& halo) {
   const int terms = this->terms();
   if (terms == 0) return;
-  const LaminaModel m = model_;
-  const int n = m.owned;
+  const DashpotList list = list_;
+  const int n = model_.owned;
   set_dashpots(y);
   // The Chebyshev recurrence on A = (2 / lambda) M^-1 C - I: w_0 = v, w_1 = A v,
   // w_{k+1} = 2 A w_k - w_{k-1}; exp(-dt M^-1 C) v = sum c_k w_k, the mean sum d_k w_k. One
@@ -196,7 +258,7 @@ void ViscousStep::apply(const VectorField& y, const VectorField& v, const Halo& 
     Kokkos::parallel_for(
         "pdimpact::viscous_series_term", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
           double f[3];  // -C w_{k-1} at node i, per volume
-          dashpot_force(m, s, volume, cur, i, f);
+          dashpot_force(list, s, volume, cur, i, f);
           const double scale = to_a / density(i);
           for (int d = 0; d < 3; ++d) {
             const double aw = -scale * free(i, d) * f[d] - cur(i, d);

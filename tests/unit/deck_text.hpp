@@ -72,7 +72,7 @@ struct PlateDeck {
 /// A laminate plate of Table 1's IM7/8552 (xml/materials) at the paper's grid, 0.141 in with a
 /// horizon of 2.015 dx; `material` adds parameters to the material, `extra` further lists.
 struct LaminateDeck {
-  std::string layup = "[0]8", ply_thickness = "0.0216 in";
+  std::string layup = "[0]8", ply_thickness = "0.0216 in", smearing = "By Angle";
   int sublaminates = 8;
   std::string length = "2.82 in", width = "2.82 in";
   std::string material = "";
@@ -89,7 +89,8 @@ struct LaminateDeck {
             list("Laminates",
                  list("stack", param("Material", "IM7") + param("Layup", layup) +
                                    param("Ply Thickness", ply_thickness) +
-                                   param("Sublaminates", std::to_string(sublaminates), "int"))) +
+                                   param("Sublaminates", std::to_string(sublaminates), "int") +
+                                   param("Smearing", smearing))) +
             list("Regions", list("plate", param("Shape", "Laminate") + param("Laminate", "stack") +
                                               param("Length", length) + param("Width", width))) +
             extra + list("Solver", solver) + list("Output", param("Snapshots", "0", "int")));

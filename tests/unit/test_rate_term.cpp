@@ -1,6 +1,8 @@
 // The lamina rate term's exact split step (solver/viscous_step.hpp).
-// 1. Its Chebyshev series: exp(-x (1 + t)) and the step mean (1 - e^-x(1+t)) / (x (1 + t)) on
-//    [-1, 1] to 1e-13 for x from 0.01 to 50 (closed forms).
+// 1. Its Chebyshev series for x from 0.01 to 50 against the closed forms on [-1, 1]: the decay
+//    per step 1 - p against 1 - exp(-x (1 + t)) within the requested relative tolerance (1e-10,
+//    and the default 1e-5), the step mean (1 - e^-x(1+t)) / (x (1 + t)) within 10 times it, and
+//    |p| < 1 (the substep only dissipates).
 // 2. A free through-thickness column of 8 nodes (one node per layer, interply bonds only) set
 //    moving in its lowest axial mode, at 0.95 of the undamped stable step and tau / dt = 0.5,
 //    1, 2, 4: the step does not depend on tau, the motion stays bounded, and successive peaks of
@@ -8,8 +10,8 @@
 //    (omega^2 = 2 (c_n V / |xi|) (1 - cos(pi / 8)) / rho, the chain's lowest eigenvalue); the
 //    dissipation the step reports accounts for the initial kinetic energy once the motion has
 //    died out (within 1e-6).
-// 3. The single-precision dashpots: a bond's two copies exact negatives (C symmetric), and the
-//    substeps only dissipate.
+// 3. The single-precision dashpots: one per neighbour, a pair's two dashpots exact negatives (C
+//    symmetric), and the substeps only dissipate.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,32 +34,41 @@ using test::param;
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(RateTerm, ChebyshevSeriesOfTheExponential) {
-  for (const double x : {0.01, 0.5, 3.0, 50.0}) {
-    const ChebyshevExponential s = chebyshev_exponential(x, 1e-15);
-    double worst = 0, worst_mean = 0;
-    for (int q = 0; q <= 200; ++q) {
-      const double t = -1 + q / 100.0;
-      double sum = 0, mean = 0, previous = 1, current = t;
-      for (std::size_t k = 0; k < s.exponential.size(); ++k) {
-        const double tk = k == 0 ? 1 : current;
-        sum += s.exponential[k] * tk;
-        mean += s.mean[k] * tk;
-        if (k > 0) {
-          const double next = 2 * t * current - previous;
-          previous = current;
-          current = next;
+  for (const double tolerance : {1e-10, 1e-5}) {
+    for (const double x : {0.01, 0.5, 1.0, 3.0, 50.0}) {
+      const ChebyshevExponential s = chebyshev_exponential(x, tolerance);
+      double worst = 0, worst_mean = 0, largest = 0;
+      for (int q = 1; q <= 200; ++q) {
+        const double t = -1 + q / 100.0;
+        double sum = 0, mean = 0, previous = 1, current = t;
+        for (std::size_t k = 0; k < s.exponential.size(); ++k) {
+          const double tk = k == 0 ? 1 : current;
+          sum += s.exponential[k] * tk;
+          mean += s.mean[k] * tk;
+          if (k > 0) {
+            const double next = 2 * t * current - previous;
+            previous = current;
+            current = next;
+          }
         }
+        const double z = x * (1 + t);
+        // The decay per step, 1 - p, against 1 - e^-z, relative.
+        worst = std::max(worst, std::fabs(std::expm1(-z) + 1 - sum) / -std::expm1(-z));
+        worst_mean = std::max(worst_mean, std::fabs(mean + std::expm1(-z) / z));
+        largest = std::max(largest, std::fabs(sum));
       }
-      const double z = x * (1 + t);
-      const double exact_mean = z > 1e-12 ? -std::expm1(-z) / z : 1.0;
-      worst = std::max(worst, std::fabs(sum - std::exp(-z)));
-      worst_mean = std::max(worst_mean, std::fabs(mean - exact_mean));
+      std::printf(
+          "tolerance %g, x = %g: %zu terms, decay error %.2e, mean error %.2e, largest |p| - 1 "
+          "%.2e\n",
+          tolerance, x, s.exponential.size(), worst, worst_mean, largest - 1);
+      // The series' round-off near s = 0 is ~1e-16 against decays of at least 1 - e^-0.01 x.
+      EXPECT_LT(worst, 1.2 * tolerance + 1e-14 / (x * 1e-2)) << x;
+      EXPECT_LT(worst_mean, 10 * tolerance) << x;
+      EXPECT_LT(largest, 1.0) << x;  // the substep only dissipates
     }
-    std::printf("x = %g: %zu terms, error %.2e, mean error %.2e\n", x, s.exponential.size(), worst,
-                worst_mean);
-    EXPECT_LT(worst, 1e-13) << x;
-    EXPECT_LT(worst_mean, 1e-13) << x;
   }
+  // The default tolerance at dt lambda = 2: 8 terms, against 11 for 1e-10 of |v|.
+  EXPECT_EQ(chebyshev_exponential(1.0, 1e-5).exponential.size(), 8u);
 }
 
 /// One node per layer: [0]8 in 8 sublaminates of 0.0216 in, a single 0.141 in cell in x-y.
@@ -137,14 +148,16 @@ TEST(RateTerm, ColumnModeDecaysAsKelvinVoigt) {
   }
 }
 
-// The single-precision dashpots keep C symmetric: on a [0/45/90/-45]2s plate (different angles,
-// so different micromoduli by direction) moved by a random velocity field for 20 steps, every
-// bond's two stored copies are exact negatives, s_ji = -s_ij bitwise, and the substeps only
-// dissipate (the counted viscous dissipation grows step by step).
+// The single-precision dashpots keep C symmetric: on a [0/45/90/-45]2s plate smeared
+// homogeneously (different micromoduli by direction, two bonds to each in-layer neighbour) moved by
+// a random velocity field for 20 steps, each node has one dashpot per neighbour (covering its
+// stored bonds to it), every pair's two dashpots are exact negatives, s_ji = -s_ij bitwise, and the
+// substeps only dissipate (the counted viscous dissipation grows step by step).
 TEST(RateTerm, SinglePrecisionDashpotsAreAntisymmetricCopies) {
   test::LaminateDeck d;
   d.layup = "[0/45/90/-45]2s";
   d.ply_thickness = "0.0072 in";
+  d.smearing = "Homogeneous";  // fibre and matrix bonds to every neighbour
   d.material = param("Rate Time", "0.16 us");
   d.solver = param("Number of Steps", "20", "int");
   Simulation sim(d.deck());
@@ -163,23 +176,34 @@ TEST(RateTerm, SinglePrecisionDashpotsAreAntisymmetricCopies) {
     dissipated = sim.viscous_dissipation();
   }
   EXPECT_GT(dissipated, 0);
+  // One dashpot per neighbour: the mixed layers' fibre and matrix bonds to a neighbour merged.
   const LaminaModel& m = *sim.lamina();
+  const DashpotList& list = sim.viscous_step()->dashpot_list();
   auto s = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.viscous_step()->dashpots());
-  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.offsets);
-  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.neighbors);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), list.neighbors);
+  auto first_bond = Kokkos::create_mirror_view_and_copy(HostSpace(), list.first_bond);
+  auto bond_neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.neighbors);
+  EXPECT_LT(list.count(), m.bonds.count());
+  EXPECT_EQ(first_bond(list.count()), m.bonds.count());
   std::map<std::pair<int, int>, std::int64_t> stored;
   for (int i = 0; i < m.owned; ++i) {
-    for (auto b = offsets(i); b < offsets(i + 1); ++b) stored[{i, neighbors(b)}] = b;
+    for (auto p = offsets(i); p < offsets(i + 1); ++p) {
+      EXPECT_TRUE(stored.insert({{i, neighbors(p)}, p}).second) << "a neighbour twice at " << i;
+      for (auto b = first_bond(p); b < first_bond(p + 1); ++b) {
+        EXPECT_EQ(bond_neighbors(b), neighbors(p));
+      }
+    }
   }
   int pairs = 0, nonzero = 0;
-  for (const auto& [ends, b] : stored) {
+  for (const auto& [ends, p] : stored) {
     const auto reverse = stored.find({ends.second, ends.first});
     ASSERT_NE(reverse, stored.end());
     for (int c = 0; c < 3; ++c) {
-      EXPECT_EQ(s(b, c), -s(reverse->second, c)) << ends.first << "-" << ends.second;
+      EXPECT_EQ(s(p, c), -s(reverse->second, c)) << ends.first << "-" << ends.second;
     }
     ++pairs;
-    nonzero += s(b, 0) != 0 || s(b, 1) != 0 || s(b, 2) != 0;
+    nonzero += s(p, 0) != 0 || s(p, 1) != 0 || s(p, 2) != 0;
   }
   EXPECT_GT(nonzero, pairs / 2);
 }
