@@ -82,6 +82,26 @@ std::vector<double> listed_velocities(const input::Section& s) {
   }
 }
 
+/// What a series that did not bracket V50 needs next, from the speeds it shot (m/s and ft/s).
+std::string bracket_advice(const BallisticLimit& r) {
+  const auto speed = [](double v) {
+    std::ostringstream text;
+    text << v << " m/s (" << v / kFoot << " ft/s)";
+    return text.str();
+  };
+  if (r.lowest_perforated == 0 && r.highest_stopped == 0) {
+    return "no shot counted (see the warnings): add speeds that decide";
+  }
+  if (r.lowest_perforated == 0) {
+    return "none perforated: add a speed above " + speed(r.highest_stopped);
+  }
+  if (r.highest_stopped == 0) {
+    return "all perforated: add a speed below " + speed(r.lowest_perforated);
+  }
+  return "a stop at " + speed(r.highest_stopped) + " lies above a perforation at " +
+         speed(r.lowest_perforated) + ": add speeds around them";
+}
+
 void update_bracket(BallisticLimit& r) {
   r.highest_stopped = 0;
   r.lowest_perforated = 0;
@@ -488,8 +508,9 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
   if (ensemble > 0) {
     if (!r.bracketed) {
       settings.fail("Ensemble Shots",
-                    "the nominal shots do not bracket the ballistic limit, so there is no V50 to "
-                    "centre the ensemble on");
+                    "the nominal shots do not bracket the ballistic limit, so "
+                    "there is no V50 to centre the ensemble on; " +
+                        bracket_advice(r) + " to Velocities and run again with --resume");
     }
     const double spread = settings.has("Ensemble Spread")
                               ? settings.quantity("Ensemble Spread", units::kVelocity)

@@ -7,6 +7,8 @@
   same fields (each snapshot dataset bitwise) and impactor motion and broken-bond counts
   (history.csv, bitwise; global energy sums may differ in the last bits between rank counts,
   see compare_runs.py): a seed and the deck reproduce a shot;
+- nominal shots that do not bracket V50 (10 and 12 m/s, both rebounds) stop the series before
+  the ensemble with exit 1 and a message that says which speed to add;
 - with --mpiexec "<launcher of 2 ranks>": the second series instead runs on 2 ranks with
   --groups 2 (each ensemble shot on one rank) and must give the same; then, as after a kill
   during the ensemble (shots.csv with the nominal shots only, the last shot unfinished),
@@ -50,6 +52,17 @@ def series(command, deck, out, env, extra=()):
                             capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     return result.stdout
+
+
+def no_bracket_says_what_to_add(exe, deck, out, env):
+    result = subprocess.run([exe, "v50", deck, "--output", out, "--set",
+                             "Ballistic Limit/Velocities=10 12 m/s"], env=env,
+                            capture_output=True, text=True, timeout=600)
+    message = result.stderr.strip().splitlines()[-1] if result.stderr.strip() else ""
+    assert result.returncode == 1, (result.returncode, result.stderr[-2000:])
+    assert "Ensemble Shots" in message and "none perforated: add a speed above 12 m/s" in message, \
+        message
+    print(f"no bracket: {message}")
 
 
 def same_series(a, b):
@@ -114,12 +127,14 @@ def main():
     print(f"series: {len(rows)} shots, V50 {v50:.2f} m/s [{low:.2f}, {high:.2f}], "
           f"MIL-STD {limit['mil_std_v50_m_s']}")
 
+    no_bracket_says_what_to_add(exe, deck, os.path.join(work, "no_bracket"), env)
+
     second = os.path.join(work, "second")
     if not launcher:
         series([exe], deck, second, dict(env, OMP_NUM_THREADS="2"))
         same_series(first, second)
         print("a second run reproduces every shot bitwise")
-        print("2 passed, 0 failed")
+        print("3 passed, 0 failed")
         return
     log = series(launcher + [exe], deck, second, env, ["--groups", "2"])
     assert "2 groups of ranks at once" in log, log
@@ -144,7 +159,7 @@ def main():
     assert os.path.exists(os.path.join(second, last, "shot.csv")), "the last shot did not run"
     same_series(first, second)
     print("resumed after a kill: the same table")
-    print("3 passed, 0 failed")
+    print("4 passed, 0 failed")
 
 
 if __name__ == "__main__":
