@@ -70,7 +70,8 @@ KOKKOS_INLINE_FUNCTION void accumulate_data(double w, const double P[kTerms], do
   for (int r = 0; r < kTerms; ++r) q[r] += z * (w * P[r]);
 }
 
-/// M + lambda I = L L^T in place (Cholesky, packed), lambda = kRegularisation tr(M) / kTerms.
+/// M + lambda I = L L^T in place (Cholesky, packed, the diagonal stored as 1 / L_rr so that
+/// solve() need not divide), lambda = kRegularisation tr(M) / kTerms.
 /// Returns tr(M) (before lambda), 0 without any weight (no intact bond; M is then left alone).
 /// M depends only on a node's reference bonds and which of them are intact, so the factor
 /// holds until one breaks.
@@ -84,14 +85,15 @@ KOKKOS_INLINE_FUNCTION double factor(double M[kMoments]) {
     for (int c = 0; c <= r; ++c) {
       double s = M[packed(r, c)];
       for (int k = 0; k < c; ++k) s -= M[packed(r, k)] * M[packed(c, k)];
-      M[packed(r, c)] = r == c ? sqrt_(s) : s / M[packed(c, c)];
+      M[packed(r, c)] = r == c ? 1.0 / sqrt_(s) : s * M[packed(c, c)];
     }
   }
   return trace;
 }
 
 /// The regularised fit a = (M + lambda I)^-1 (q + lambda a_0) from factor()'s L and tr(M)
-/// (a = a_0 where the trace is 0).
+/// (a = a_0 where the trace is 0): multiplications only, as a node solves every step and
+/// refactors only when a bond breaks.
 KOKKOS_INLINE_FUNCTION void solve(const double* L, double trace, const double q[kTerms],
                                   const double a0[kTerms], double a[kTerms]) {
   for (int k = 0; k < kTerms; ++k) a[k] = a0[k];
@@ -100,12 +102,12 @@ KOKKOS_INLINE_FUNCTION void solve(const double* L, double trace, const double q[
   for (int r = 0; r < kTerms; ++r) {  // a = L^-T L^-1 (q + lambda a_0)
     double s = q[r] + lambda * a0[r];
     for (int k = 0; k < r; ++k) s -= L[packed(r, k)] * a[k];
-    a[r] = s / L[packed(r, r)];
+    a[r] = s * L[packed(r, r)];
   }
   for (int r = kTerms - 1; r >= 0; --r) {
     double s = a[r];
     for (int k = r + 1; k < kTerms; ++k) s -= L[packed(k, r)] * a[k];
-    a[r] = s / L[packed(r, r)];
+    a[r] = s * L[packed(r, r)];
   }
 }
 
