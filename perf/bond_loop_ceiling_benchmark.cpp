@@ -23,6 +23,7 @@
 namespace {
 
 using pdimpact::BondKernelData;
+using pdimpact::Flag;
 using pdimpact::NodeRange;
 using pdimpact::VectorField;
 
@@ -36,9 +37,9 @@ void gather_loop(const BondKernelData& d, const VectorField& out, int count) {
         const double* __restrict critical = d.critical_stretch.data();
         const int* __restrict neighbors = d.neighbors.data();
         const double* __restrict inv_length = d.inv_length.data();
-        const std::uint8_t* __restrict broken = d.broken.data();
+        const Flag* __restrict broken = d.broken.data();
         double f0 = 0, f1 = 0, f2 = 0;
-        PDIMPACT_SIMD_SUM3(f0, f1, f2)
+        PDIMPACT_SIMD_SUM(f0, f1, f2)
         for (std::int64_t b = d.offsets(i); b < d.offsets(i + 1); ++b) {
           const std::size_t j = neighbors[b];
           const double scale = (volume[j] + stiffness[j] + critical[j] + broken[b]) * inv_length[b];
@@ -58,9 +59,9 @@ void stream_loop(const BondKernelData& d, const VectorField& out, int count) {
       "bench::stream", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
         const int* __restrict neighbors = d.neighbors.data();
         const double* __restrict inv_length = d.inv_length.data();
-        const std::uint8_t* __restrict broken = d.broken.data();
+        const Flag* __restrict broken = d.broken.data();
         double f0 = 0, f1 = 0, f2 = 0;
-        PDIMPACT_SIMD_SUM3(f0, f1, f2)
+        PDIMPACT_SIMD_SUM(f0, f1, f2)
         for (std::int64_t b = d.offsets(i); b < d.offsets(i + 1); ++b) {
           f0 += inv_length[b];
           f1 += neighbors[b];

@@ -64,7 +64,8 @@ void Simulation::write_checkpoint(const std::string& path) const {
   for (std::size_t k = 0; k < bond_models_.size(); ++k) {
     const CheckpointRows& r = checkpoint_rows_[k];
     const std::vector<std::int64_t> rows = r.rows ? *r.rows : partition_.global_bonds();
-    bond_blocks[k].broken = bond_block(bond_models_[k]->bonds().broken, rows, r.global);
+    const std::vector<Flag> broken = bond_block(bond_models_[k]->bonds().broken, rows, r.global);
+    bond_blocks[k].broken.assign(broken.begin(), broken.end());  // stored as bytes
     for (const BondState& state : bond_models_[k]->checkpoint_state()) {
       bond_blocks[k].state.push_back(bond_block(state.values, rows, r.global));
     }
@@ -146,7 +147,7 @@ void Simulation::restore_checkpoint(const std::string& path) {
   for (std::size_t k = 0; k < bond_models_.size(); ++k) {
     const CheckpointRows& r = checkpoint_rows_[k];
     const std::vector<std::int64_t> rows = r.rows ? *r.rows : partition_.global_bonds();
-    read_bond_block(file, r.prefix + "broken", H5T_NATIVE_UINT8, bond_models_[k]->bonds().broken,
+    read_bond_block(file, r.prefix + "broken", H5T_NATIVE_INT32, bond_models_[k]->bonds().broken,
                     rows, r.global);
     for (const BondState& state : bond_models_[k]->checkpoint_state()) {
       read_bond_block(file, r.prefix + state.name, H5T_NATIVE_DOUBLE, state.values, rows, r.global);

@@ -288,7 +288,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   std::vector<double> new_inv_length, micro, limit_t, limit_c;
   std::vector<double> toughness_I, toughness_II;  // per bond: G A of interply bonds [J]
   double strength[4] = {1e300, 0, 1e300, 0};      // effective N min, max, S min, max
-  std::vector<std::uint8_t> family;
+  std::vector<Flag> family;
   std::vector<std::int64_t> interply_begin(n, 0);
   for (int i = 0; i < n; ++i) {
     new_offsets[i] = static_cast<std::int64_t>(new_neighbors.size());
@@ -451,7 +451,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.dilatation_term = ScalarField("pdimpact::lamina_dilatation_term", n);
   model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
   model.has_interply =
-      std::any_of(family.begin(), family.end(), [](std::uint8_t f) { return f == kInterplyBond; });
+      std::any_of(family.begin(), family.end(), [](Flag f) { return f == kInterplyBond; });
   model.layer = Kokkos::View<double* [20], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);

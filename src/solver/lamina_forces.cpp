@@ -15,7 +15,7 @@ namespace {
 /// pair's damage, and its shear energy (gated; 0 for a broken pair) for the gates' derivatives.
 constexpr int kPairDamage = 9, kPairShearEnergy = 10;
 /// The broken flag of an in-layer bond pass 3 has just broken, until account_breakage counts it.
-constexpr std::uint8_t kBreaking = 2;
+constexpr Flag kBreaking = 2;
 /// Slots of LaminaModel::fit_factor after the factor: tr(M) and the key (1 + intact bonds).
 constexpr int kFitTrace = layer_fit::kMoments, kFitCount = layer_fit::kMoments + 1;
 static_assert(kFitCount + 1 == 17, "LaminaModel::fit_factor's width");
@@ -39,7 +39,7 @@ struct LaminaView {
 
   /// A bond's weight in its node's layer frame: intact bonds V_j, broken ones
   /// layer_frame::kBrokenBondWeight V_j (see layer_frame.hpp).
-  KOKKOS_FORCEINLINE_FUNCTION static double frame_weight(std::uint8_t broken, double v) {
+  KOKKOS_FORCEINLINE_FUNCTION static double frame_weight(Flag broken, double v) {
     return broken ? layer_frame::kBrokenBondWeight * v : v;
   }
   /// The gate of node i's frame (layer_frame::gate, set by pass 1) and its slope dphi/dq.
@@ -68,7 +68,7 @@ struct LaminaView {
     const double* __restrict vol = volume.data();
     const double* __restrict inv_length = m.bonds.inv_length.data();
     const int* __restrict neighbors = m.bonds.neighbors.data();
-    const std::uint8_t* __restrict broken = m.bonds.broken.data();
+    const Flag* __restrict broken = m.bonds.broken.data();
     const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i),
                        end = m.bonds.offsets(i + 1);
     const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1], xi2 = xp[3 * i + 2];
@@ -252,7 +252,7 @@ struct LaminaView {
       next = neighbour_end(i, b);
       double count = 0;
       for (auto c = b; c < next; ++c) {
-        const std::uint8_t state = m.bonds.broken(c);
+        const Flag state = m.bonds.broken(c);
         count += !(state == 1 || (state == kBreaking && !with_breaking));
       }
       if (count == 0) continue;
@@ -669,9 +669,9 @@ struct LaminaView {
     const double* __restrict limit_c = m.limit_compression.data();
     const double* __restrict dterm = m.dilatation_term.data();
     const double* __restrict qp = m.frame_stress.data();
-    const std::uint8_t* __restrict family = m.family.data();
+    const Flag* __restrict family = m.family.data();
     const int* __restrict neighbors = m.bonds.neighbors.data();
-    std::uint8_t* __restrict broken = m.bonds.broken.data();
+    Flag* __restrict broken = m.bonds.broken.data();
     const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i);
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
     const double pi0 = pp[2 * i], pi1 = pp[2 * i + 1];
@@ -679,7 +679,7 @@ struct LaminaView {
     double qi[6];
     for (int k = 0; k < 6; ++k) qi[k] = with_frames ? qp[6 * i + k] : 0.0;
     double f0 = 0, f1 = 0, f2 = 0;
-    PDIMPACT_SIMD_SUM3(f0, f1, f2)
+    PDIMPACT_SIMD8_SUM(f0, f1, f2)
     for (std::int64_t b = begin; b < mid; ++b) {
       const std::size_t j = neighbors[b];
       const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;

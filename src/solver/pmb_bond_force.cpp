@@ -21,7 +21,7 @@ struct BondForceKernel {
     const double* __restrict critical = m_data.critical_stretch.data();
     const int* __restrict neighbors = m_data.neighbors.data();
     const double* __restrict inv_length = m_data.inv_length.data();
-    std::uint8_t* __restrict broken = m_data.broken.data();
+    Flag* __restrict broken = m_data.broken.data();
 
     const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
     const double ki = stiffness[i], si = critical[i];
@@ -29,7 +29,7 @@ struct BondForceKernel {
     const std::int64_t begin = m_data.offsets(i), end = m_data.offsets(i + 1);
     // A SIMD reduction reassociates the sums, in an order fixed by the bond list alone, so
     // results still do not depend on the thread count.
-    PDIMPACT_SIMD_SUM3(f0, f1, f2)
+    PDIMPACT_SIMD_SUM(f0, f1, f2)
     for (std::int64_t b = begin; b < end; ++b) {
       const std::size_t j = neighbors[b];
       const double e0 = y[3 * j] - yi0, e1 = y[3 * j + 1] - yi1, e2 = y[3 * j + 2] - yi2;

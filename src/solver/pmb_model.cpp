@@ -54,7 +54,7 @@ std::size_t PmbModel::node_bytes() const {
 
 std::size_t PmbModel::bond_bytes() const {
   return bonds_.neighbors.span() * sizeof(int) + bonds_.inv_length.span() * sizeof(double) +
-         bonds_.broken.span() * sizeof(std::uint8_t);
+         bonds_.broken.span() * sizeof(Flag);
 }
 
 }  // namespace pdimpact

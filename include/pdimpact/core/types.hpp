@@ -19,6 +19,9 @@ using PlaneField = Kokkos::View<double* [2], Kokkos::LayoutRight, MemSpace>;
 using IndexField = Kokkos::View<int*, MemSpace>;
 /// CSR row offsets; 64-bit so that bond counts above 2^31 work.
 using OffsetField = Kokkos::View<std::int64_t*, MemSpace>;
-using FlagField = Kokkos::View<std::uint8_t*, MemSpace>;
+/// Per-bond flags (broken, family): 32-bit, because one byte-wide access in a bond loop makes
+/// GCC vectorise it 64 lanes wide, a width that a lamina node's 12-24 in-layer bonds never fill.
+using Flag = std::int32_t;
+using FlagField = Kokkos::View<Flag*, MemSpace>;
 
 }  // namespace pdimpact
