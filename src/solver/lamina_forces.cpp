@@ -143,6 +143,17 @@ struct LaminaView {
     while (next < end && m.bonds.neighbors(next) == j) ++next;
     return next;
   }
+  /// How many of one neighbour's bonds [b, next) the control counts: the intact ones, and where
+  /// `with_breaking` also those pass 3 has just broken (kBreaking), which were in this step's fit.
+  KOKKOS_INLINE_FUNCTION double counting_bonds(std::int64_t b, std::int64_t next,
+                                               bool with_breaking) const {
+    double count = 0;
+    for (auto c = b; c < next; ++c) {
+      const Flag state = m.bonds.broken(c);
+      count += state == 0 || (with_breaking && state == kBreaking);
+    }
+    return count;
+  }
   /// The fitted datum of bond b: its transverse component n . Y less the reference state's
   /// residual (zero on flat layers), so that a curved reference layer fits exactly.
   KOKKOS_INLINE_FUNCTION double transverse(std::int64_t b, const double n[3],
@@ -172,8 +183,7 @@ struct LaminaView {
     layer_normal(i, n);
     for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
       next = neighbour_end(i, b);
-      double count = 0;
-      for (auto c = b; c < next; ++c) count += !m.bonds.broken(c);
+      const double count = counting_bonds(b, next, false);
       if (count == 0) continue;
       const int j = m.bonds.neighbors(b);
       double P[layer_fit::kTerms], Y[3];
@@ -217,8 +227,7 @@ struct LaminaView {
     layer_normal(i, ni);
     for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
       next = neighbour_end(i, b);
-      double count = 0;
-      for (auto c = b; c < next; ++c) count += m.bonds.broken(c) != 1;
+      const double count = counting_bonds(b, next, true);
       if (count == 0) continue;
       const int j = m.bonds.neighbors(b);
       double P[layer_fit::kTerms], Y[3], nj[3];
@@ -250,11 +259,7 @@ struct LaminaView {
     layer_normal(i, n);
     for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
       next = neighbour_end(i, b);
-      double count = 0;
-      for (auto c = b; c < next; ++c) {
-        const Flag state = m.bonds.broken(c);
-        count += !(state == 1 || (state == kBreaking && !with_breaking));
-      }
+      const double count = counting_bonds(b, next, with_breaking);
       if (count == 0) continue;
       double P[layer_fit::kTerms], Y[3];
       fit_terms(i, m.bonds.neighbors(b), P, Y);
