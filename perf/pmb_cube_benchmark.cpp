@@ -28,10 +28,16 @@ int main(int argc, char* argv[]) {
               pdimpact::ExecSpace().concurrency(), steps);
   const bench::Timing t = bench::time_steps(bench::pmb_cube_deck(side, steps), steps, true);
   std::printf("  stored bonds per node %.1f\n", t.stored_bonds / t.nodes);
-  // All ranks together (each builds the whole model at set-up, then keeps its part).
-  const double rss = pdimpact::comm::sum(bench::peak_rss_bytes());
+  // All ranks together (each builds the whole model at set-up, then keeps its part), and the
+  // largest rank's: what one rank must hold, which distributed set-up is to cut (issue 17).
+  const double own = bench::peak_rss_bytes();
+  const double rss = pdimpact::comm::sum(own);
   std::printf("  peak RSS              %.1f MiB = %.1f B/node, %.2f B/stored bond%s\n",
               rss / 1048576.0, rss / t.nodes, rss / t.stored_bonds,
               pdimpact::comm::size() > 1 ? " (sum over ranks)" : "");
+  if (pdimpact::comm::size() > 1) {
+    std::printf("  peak RSS per rank     %.1f MiB (the largest)\n",
+                pdimpact::comm::max(own) / 1048576.0);
+  }
   return 0;
 }
