@@ -318,7 +318,8 @@ BondKernelData Simulation::bond_data() const {
                         bonds_.offsets,
                         bonds_.neighbors,
                         bonds_.inv_length,
-                        bonds_.broken};
+                        bonds_.broken,
+                        FlagField()};
 }
 
 void Simulation::compute_forces() {

@@ -1,5 +1,6 @@
 #include "pdimpact/solver/pmb_bond_force.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace pdimpact {
@@ -12,7 +13,9 @@ struct BondForceKernel {
   BondKernelData m_data;
   VectorField m_force;
 
-  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+  /// Node i's bond force sum; `Shared`: its neighbours' constants are its own (not gathered).
+  template <bool Shared>
+  KOKKOS_INLINE_FUNCTION void sum_bonds(int i, double f[3]) const {
     // Raw restrict pointers: the flag store must not be taken to alias the double arrays, or
     // the bond loop cannot vectorise.
     const double* __restrict y = m_data.y.data();
@@ -24,7 +27,7 @@ struct BondForceKernel {
     Flag* __restrict broken = m_data.broken.data();
 
     const double yi0 = y[3 * i], yi1 = y[3 * i + 1], yi2 = y[3 * i + 2];
-    const double ki = stiffness[i], si = critical[i];
+    const double ki = stiffness[i], si = critical[i], vi = volume[i];
     double f0 = 0, f1 = 0, f2 = 0;
     const std::int64_t begin = m_data.offsets(i), end = m_data.offsets(i + 1);
     // A SIMD reduction reassociates the sums, in an order fixed by the bond list alone, so
@@ -36,22 +39,34 @@ struct BondForceKernel {
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
       const double stretch = r * inv_length[b] - 1.0;
       const bool was_broken = broken[b];
-      const bool alive =
-          !was_broken & (stretch <= bond_critical_stretch(si, critical[j])) & (r > 0);
+      // Shared constants: min(s_i, s_j) = s_i, V_j = V_i, (k_i + k_j) / 2 = k_i to the tolerance.
+      const double limit = Shared ? si : bond_critical_stretch(si, critical[j]);
+      const bool alive = !was_broken & (stretch <= limit) & (r > 0);
       if (!alive & !was_broken) broken[b] = 1;  // irreversible; stores only on failure
-      const double scale = alive ? bond_stiffness(ki, stiffness[j]) * stretch * volume[j] / r : 0.0;
+      const double c = Shared ? ki : bond_stiffness(ki, stiffness[j]);
+      const double scale = alive ? c * stretch * (Shared ? vi : volume[j]) / r : 0.0;
       f0 += scale * e0;
       f1 += scale * e1;
       f2 += scale * e2;
     }
-    if (Accumulate) {
-      m_force(i, 0) += f0;
-      m_force(i, 1) += f1;
-      m_force(i, 2) += f2;
+    f[0] = f0;
+    f[1] = f1;
+    f[2] = f2;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    double f[3];
+    if (m_data.shared_constants.extent(0) > 0 && m_data.shared_constants(i)) {
+      sum_bonds<true>(i, f);
     } else {
-      m_force(i, 0) = f0;
-      m_force(i, 1) = f1;
-      m_force(i, 2) = f2;
+      sum_bonds<false>(i, f);
+    }
+    for (int d = 0; d < 3; ++d) {
+      if (Accumulate) {
+        m_force(i, d) += f[d];
+      } else {
+        m_force(i, d) = f[d];
+      }
     }
   }
 };
@@ -68,6 +83,22 @@ KOKKOS_INLINE_FUNCTION double intact_bond_stiffness(const BondKernelData& d, int
 }
 
 }  // namespace
+
+FlagField mark_shared_constants(const BondKernelData& d, int count) {
+  FlagField shared("pdimpact::shared_constants", count);
+  Kokkos::parallel_for(
+      "pdimpact::mark_shared_constants", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        bool same = true;
+        const double ki = d.stiffness(i);
+        for (auto b = d.offsets(i); b < d.offsets(i + 1); ++b) {
+          const int j = d.neighbors(b);
+          same &= d.volume(j) == d.volume(i) && d.critical_stretch(j) == d.critical_stretch(i) &&
+                  std::fabs(d.stiffness(j) - ki) <= kSharedStiffnessTolerance * std::fabs(ki);
+        }
+        shared(i) = same;
+      });
+  return shared;
+}
 
 void compute_bond_forces(const BondKernelData& data, const VectorField& force, int count) {
   Kokkos::parallel_for("pdimpact::bond_forces", NodeRange(0, count),

@@ -12,14 +12,20 @@ BondKernelData PmbModel::data(const VectorField& y, const ScalarField& volume) c
                         bonds_.offsets,
                         bonds_.neighbors,
                         bonds_.inv_length,
-                        bonds_.broken};
+                        bonds_.broken,
+                        FlagField()};
 }
 
 void PmbModel::compute_forces(const BondModelInput& in, const VectorField& force, bool add) {
+  BondKernelData d = data(in.y, in.volume);
+  if (shared_constants_.extent(0) != static_cast<std::size_t>(in.owned)) {
+    shared_constants_ = mark_shared_constants(d, in.owned);
+  }
+  d.shared_constants = shared_constants_;
   if (add) {
-    add_bond_forces(data(in.y, in.volume), force, in.owned);
+    add_bond_forces(d, force, in.owned);
   } else {
-    compute_bond_forces(data(in.y, in.volume), force, in.owned);
+    compute_bond_forces(d, force, in.owned);
   }
 }
 

@@ -133,5 +133,61 @@ TEST(PmbPatch, RigidMotionGivesNoForce) {
   EXPECT_LT(max_force(sim) / reference, 1e-9);
 }
 
+// The force loop's shared-constants path (a node whose neighbours share its constants takes its
+// own instead of gathering theirs) against the gathered path, under a non-uniform deformation:
+// each bond's stiffness changes by at most kSharedStiffnessTolerance / 2 (relative), so a node's
+// force by at most that times the sum of its bonds' force magnitudes, bounded here by the
+// gathered path's sum over bonds of |c s V| (computed below from the same stretches).
+TEST(PmbPatch, SharedConstantsPathMatchesTheGatheredOne) {
+  const Simulation sim = cube("Node Family");
+  deform(sim, [](std::array<double, 3> p) {
+    const double k = 2 * kPi / 5e-3;  // a 5 mm wave in each direction, strains ~1e-3
+    return std::array<double, 3>{p[0] + 1e-6 * std::sin(k * p[1]), p[1] + 1e-6 * std::cos(k * p[2]),
+                                 p[2] + 1e-6 * std::sin(k * p[0] + 1)};
+  });
+  const int n = sim.nodes().count;
+  BondKernelData gathered = sim.bond_data();
+  BondKernelData shared = gathered;
+  shared.shared_constants = mark_shared_constants(gathered, n);
+  VectorField fg("fg", n), fs("fs", n);
+  compute_bond_forces(gathered, fg, n);
+  compute_bond_forces(shared, fs, n);
+  auto hg = Kokkos::create_mirror_view_and_copy(HostSpace(), fg);
+  auto hs = Kokkos::create_mirror_view_and_copy(HostSpace(), fs);
+  auto flags = Kokkos::create_mirror_view_and_copy(HostSpace(), shared.shared_constants);
+  auto y = Kokkos::create_mirror_view_and_copy(HostSpace(), gathered.y);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), gathered.offsets);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), gathered.neighbors);
+  auto inv_length = Kokkos::create_mirror_view_and_copy(HostSpace(), gathered.inv_length);
+  auto k = Kokkos::create_mirror_view_and_copy(HostSpace(), gathered.stiffness);
+  auto volume = Kokkos::create_mirror_view_and_copy(HostSpace(), gathered.volume);
+  int marked = 0, interior = 0;
+  for (int i = 0; i < n; ++i) {
+    marked += flags(i);
+    double magnitude = 0;  // sum over bonds of |c s V_j|
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+      const int j = neighbors(b);
+      double r2 = 0;
+      for (int d = 0; d < 3; ++d) r2 += (y(j, d) - y(i, d)) * (y(j, d) - y(i, d));
+      magnitude += std::fabs(0.5 * (k(i) + k(j)) * (std::sqrt(r2) * inv_length(b) - 1) * volume(j));
+    }
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_LE(std::fabs(hs(i, d) - hg(i, d)), kSharedStiffnessTolerance * magnitude) << i;
+    }
+    // Nodes at least two horizons (6 spacings) from every face have whole families of interior
+    // nodes, whose Node Family stiffness agrees to round-off: they must be marked.
+    bool deep = true;
+    int c[3] = {i % kSide, (i / kSide) % kSide, i / (kSide * kSide)};
+    for (int a : c) deep &= a >= 6 && a < kSide - 6;
+    interior += deep;
+    if (deep) {
+      EXPECT_TRUE(flags(i)) << i;
+    }
+  }
+  EXPECT_EQ(interior, 64);
+  EXPECT_GE(marked, interior);
+  EXPECT_LT(marked, n);  // surface nodes (corrected stiffness) are not
+}
+
 }  // namespace
 }  // namespace pdimpact

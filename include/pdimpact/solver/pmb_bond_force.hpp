@@ -30,7 +30,19 @@ struct BondKernelData {
   IndexField neighbors;
   ScalarField inv_length;
   FlagField broken;
+  /// Per owned node, 1 where its neighbours share its constants (mark_shared_constants), so that
+  /// the force loop takes the node's own instead of gathering theirs; may be empty.
+  FlagField shared_constants;
 };
+
+/// Shared constants: every neighbour has the node's volume and critical stretch exactly and its
+/// stiffness to this relative difference. Node Family calibration gives interior nodes
+/// stiffnesses that differ only by the round-off of their family sums (~1e-15); taking the
+/// node's own for (k_i + k_j) / 2 changes a bond's force by at most half the tolerance
+/// (relative), and never its failure (the limits are equal).
+constexpr double kSharedStiffnessTolerance = 1e-12;
+/// shared_constants for nodes [0, count) of `data` (the constants of ghosts must be set).
+FlagField mark_shared_constants(const BondKernelData& data, int count);
 
 /// Force density on each node from its bonds; breaks bonds whose stretch exceeds s0 (tension).
 /// Returns nothing; writes `force` (overwritten, not accumulated).

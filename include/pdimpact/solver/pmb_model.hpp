@@ -33,6 +33,9 @@ class PmbModel final : public BondModel {
  private:
   BondList bonds_;
   ScalarField stiffness_, critical_stretch_;
+  /// mark_shared_constants of the owned nodes, made at the first force evaluation (the volumes
+  /// and the ghosts' constants are set by then and never change).
+  FlagField shared_constants_;
 };
 
 }  // namespace pdimpact
