@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "pdimpact/driver/deck_schema.hpp"
@@ -55,7 +56,8 @@ inline double peak_rss_bytes() {
 }
 
 struct Timing {
-  double setup_seconds = 0, seconds = 0, kernel_seconds = 0, nodes = 0, stored_bonds = 0;
+  double setup_seconds = 0, setup_cpu_seconds = 0, seconds = 0, kernel_seconds = 0, nodes = 0,
+         stored_bonds = 0;
   long steps = 0;
   /// Whole steps, and the bond-force kernels alone, per stored bond and step [ns].
   double ns_per_bond() const { return 1e9 * seconds / (stored_bonds * steps); }
@@ -70,7 +72,11 @@ inline Timing time_steps(const std::string& deck_text, long steps, bool print_ph
   const auto deck = pdimpact::input::Deck::parse(deck_text, "benchmark", *pdimpact::deck_schema());
   Timing t;
   Kokkos::Timer setup;
+  const std::clock_t setup_cpu = std::clock();
   pdimpact::Simulation sim(deck);
+  // The work a rank does (its CPU time, all its threads; with ranks oversubscribed on a few
+  // cores, the wall time says more about the machine than about the work per rank).
+  t.setup_cpu_seconds = comm::max(static_cast<double>(std::clock() - setup_cpu) / CLOCKS_PER_SEC);
   t.setup_seconds = comm::max(setup.seconds());
   for (int warm = 0; warm < 3; ++warm) sim.step();
   sim.timers().reset();
@@ -88,6 +94,7 @@ inline Timing time_steps(const std::string& deck_text, long steps, bool print_ph
   const double halo = (sim.partition().halo.doubles_sent() - halo_before) / steps;
   const double ghosts = sim.partition().ghosts(), owned = sim.nodes().owned;
   std::printf("  setup                 %.2f s\n", t.setup_seconds);
+  std::printf("  setup CPU             %.2f s (the largest rank's)\n", t.setup_cpu_seconds);
   std::printf("  node-steps/s          %.3e\n", t.nodes * steps / t.seconds);
   std::printf("  bond updates/s        %.3e   (stored bonds x steps / wall time)\n",
               t.stored_bonds * steps / t.seconds);

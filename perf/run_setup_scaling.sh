@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Set-up against the rank count (issue 17): the same PMB cube set up on 1, 2, 4 and 8 ranks
-# (1 thread each, 1 step), printing per rank the set-up time (the slowest rank's) and the peak
-# RSS (the largest rank's). On a 2-core machine the ranks beyond 2 are oversubscribed: the
-# memory figures mean what they say, the times only how the work per rank falls.
+# (1 thread each, 1 step), printing per rank the set-up wall time (the slowest rank's), its CPU
+# time (the largest rank's: the work one rank does, which includes what MPI spends polling in
+# collective calls) and the peak RSS (the largest rank's). On a 2-core machine the ranks beyond
+# 2 are oversubscribed: the memory and CPU figures mean what they say, the wall times mostly
+# how many cores there are.
 # usage: perf/run_setup_scaling.sh [build directory] [nodes per side]   (defaults: build, 60)
 set -euo pipefail
 build=${1:-build}
@@ -10,7 +12,8 @@ side=${2:-60}
 exe="$build/perf/pdimpact_bench_pmb_cube"
 [ -x "$exe" ] || { echo "no $exe: build the project first (see README)" >&2; exit 1; }
 mpi=(mpirun --allow-run-as-root --oversubscribe)
-printf '%-6s %-12s %-22s %s\n' ranks "set-up [s]" "peak RSS per rank [MiB]" "of 1 rank's"
+printf '%-6s %-12s %-16s %-24s %s\n' ranks "set-up [s]" "set-up CPU [s]" "peak RSS per rank [MiB]" \
+  "of 1 rank's"
 one=""
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
@@ -21,12 +24,13 @@ for ranks in 1 2 4 8; do
     cat "$log" >&2
     exit 1
   fi
-  setup=$(awk '/^  setup /{print $2}' <<<"$out")
+  setup=$(awk '/^  setup  /{print $2}' <<<"$out")
+  cpu=$(awk '/^  setup CPU /{print $3}' <<<"$out")
   if [ "$ranks" = 1 ]; then
     rss=$(awk '/peak RSS  /{print $3}' <<<"$out")
     one=$rss
   else
     rss=$(awk '/peak RSS per rank/{print $5}' <<<"$out")
   fi
-  printf '%-6s %-12s %-22s %s\n' "$ranks" "$setup" "$rss" "$(awk -v a="$rss" -v b="$one" 'BEGIN{printf "%.2f", a / b}')"
+  printf '%-6s %-12s %-16s %-24s %s\n' "$ranks" "$setup" "$cpu" "$rss" "$(awk -v a="$rss" -v b="$one" 'BEGIN{printf "%.2f", a / b}')"
 done

@@ -9,6 +9,8 @@ add_library(pdimpact_core
   geometry/hat_noodle.cpp
   geometry/hat_profile.cpp
   geometry/region.cpp
+  geometry/lattice_nodes.cpp
+  geometry/node_writer.cpp
   geometry/node_set.cpp
   family/bond_list.cpp
   family/bond_filter.cpp
@@ -69,6 +71,8 @@ add_library(pdimpact_core
   parallel/halo.cpp
   parallel/partition.cpp
   parallel/local_model.cpp
+  parallel/lattice_partition.cpp
+  parallel/local_lattice_model.cpp
   parallel/gather.cpp
 )
 # The version source is written at every build (cmake/WriteVersion.cmake), changed only when the

@@ -21,6 +21,7 @@ add_executable(pdimpact_unit_tests
   unit/test_hat_stringer.cpp
   unit/test_mixed_deck.cpp
   unit/test_partition.cpp
+  unit/test_local_lattice_model.cpp
   unit/test_crack_faces.cpp
   unit/test_damaged_frames.cpp
   unit/test_transverse_modes.cpp
@@ -187,6 +188,12 @@ add_test(NAME mpi_1_vs_3_ranks_flat_panel_impact
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_flat_3
           --mpiexec ${PDIMPACT_MPIEXEC_3} --velocity "0 0 -800 ft/s")
+# Each rank builds only its part of a PMB deck (issue 17): the set-up (mesh.h5's nodes,
+# micromodulus, critical stretch and bonds per node; the checkpoint's bonds) as on one rank.
+add_test(NAME mpi_1_vs_3_ranks_pmb_local_setup
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${regression}/decks/pmb_two_lattices.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_local_setup
+          --mpiexec ${PDIMPACT_MPIEXEC_3})
 add_test(NAME mpi_1_vs_2_ranks_rate_term
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_rate

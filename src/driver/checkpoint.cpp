@@ -73,7 +73,11 @@ void Simulation::write_checkpoint(const std::string& path) const {
   const double dissipation = viscous_dissipation();  // collective
   const double breakage = breakage_dissipation();    // collective
   const double overlap = short_range_energy();       // collective
-  output::write_atomically_together(path, [&](const std::string& temporary) {
+  double bytes = 4 * 3 * 8.0 * global_nodes_ + kImpactorValues * 8.0;
+  for (std::size_t k = 0; k < bond_models_.size(); ++k) {
+    bytes += checkpoint_rows_[k].global * (1 + 8.0 * bond_blocks[k].state.size());
+  }
+  output::write_atomically_together(path, bytes, [&](const std::string& temporary) {
     output::H5File file(temporary, output::H5File::Mode::Create, true);
     file.attribute("step", static_cast<double>(step_));
     file.attribute("time", time_);

@@ -53,8 +53,25 @@ output::MeshData Simulation::output_mesh() const {
         "pdimpact::output_material", NodeRange(0, nodes_.count),
         KOKKOS_LAMBDA(int i) { material(i) = from(i) + (layer(i) < 0 ? shift : 0); });
   }
-  output::MeshData mesh{
-      global, block(nodes_.x), block(nodes_.volume), block(material), block(nodes_.region), {}, {}};
+  IndexField stored("pdimpact::output_stored_bonds", nodes_.owned);
+  auto count_bonds = [&](const BondList& list) {
+    const auto offsets = list.offsets;
+    Kokkos::parallel_for(
+        "pdimpact::output_stored_bonds", NodeRange(0, nodes_.owned),
+        KOKKOS_LAMBDA(int i) { stored(i) += static_cast<int>(offsets(i + 1) - offsets(i)); });
+  };
+  count_bonds(bonds_);
+  if (pmb_part_) count_bonds(pmb_part_->bonds);
+  output::MeshData mesh{global,
+                        block(nodes_.x),
+                        block(nodes_.volume),
+                        block(material),
+                        block(nodes_.region),
+                        block(properties_.stiffness),
+                        block(properties_.critical_stretch),
+                        block(stored),
+                        {},
+                        {}};
   if (lamina_) {
     for (const auto& lamina : laminae_) mesh.material_names.push_back(lamina.name);
   }

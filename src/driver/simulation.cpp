@@ -12,6 +12,7 @@
 #include "pdimpact/input/deck_fingerprint.hpp"
 #include "pdimpact/material/strength_scatter.hpp"
 #include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/local_lattice_model.hpp"
 #include "pdimpact/parallel/local_model.hpp"
 #include "pdimpact/setup/bond_filter_input.hpp"
 #include "pdimpact/setup/boundary_condition_input.hpp"
@@ -47,8 +48,13 @@ Simulation::Simulation(const input::Deck& deck)
   memory_estimate_ = model.memory_estimate;
   memory_limit_ = model.memory_limit;
   const bool any_laminate = model.any_laminate, any_pmb = model.any_pmb;
-  nodes_ = generate_nodes(regions_, file_);
-  bonds_ = build_bond_list(nodes_.x, horizon_);
+  check_regions(regions_, file_);
+  if (builds_local_part(regions_)) {
+    build_local_part();
+  } else {
+    nodes_ = generate_nodes(regions_, file_);
+    bonds_ = build_bond_list(nodes_.x, horizon_);
+  }
   apply_bond_filters(root.sublist("Bond Filters"));
   if (any_laminate) {
     lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
@@ -207,10 +213,21 @@ void Simulation::fit_noodle_spacing() {
   }
 }
 
+void Simulation::build_local_part() {
+  LocalLatticeModel part =
+      build_local_lattice_model(regions_, horizon_, comm::size(), comm::rank());
+  nodes_ = std::move(part.nodes);
+  bonds_ = std::move(part.bonds);
+  partition_ = std::move(part.partition);
+  global_nodes_ = static_cast<int>(part.global_nodes);
+  local_setup_ = true;
+}
+
 void Simulation::apply_bond_filters(const input::Section& list) {
   const std::vector<BondFilter> filters = read_bond_filters(list);
   std::vector<std::int64_t> cut;
   bonds_ = remove_filtered_bonds(bonds_, nodes_.x, filters, cut);
+  for (auto& c : cut) c = (local_setup_ ? comm::sum(c) : c) / 2;  // stored at both ends
   for (std::size_t k = 0; k < filters.size(); ++k) {
     if (cut[k] == 0) {
       list.sublist(filters[k].name)
@@ -240,13 +257,18 @@ void Simulation::check_impactor_path(const input::Section& impactor) const {
 }
 
 void Simulation::distribute() {
-  global_nodes_ = nodes_.count;
-  global_stored_bonds_ = bonds_.count();
   const int ranks = comm::size();
-  if (pmb_part_) global_pmb_bonds_ = pmb_part_->bonds.count();
-  partition_ = make_partition(nodes_.x, bonds_, ranks, comm::rank(),
-                              pmb_part_ ? &pmb_part_->bonds : nullptr);
-  if (pmb_part_) pmb_bond_rows_ = owned_bond_rows(pmb_part_->bonds, partition_);
+  if (local_setup_) {
+    number_owned_bonds(partition_, bonds_, global_nodes_);  // after the bond filters
+    global_stored_bonds_ = comm::sum(bonds_.count());
+  } else {
+    global_nodes_ = nodes_.count;
+    global_stored_bonds_ = bonds_.count();
+    if (pmb_part_) global_pmb_bonds_ = pmb_part_->bonds.count();
+    partition_ = make_partition(nodes_.x, bonds_, ranks, comm::rank(),
+                                pmb_part_ ? &pmb_part_->bonds : nullptr);
+    if (pmb_part_) pmb_bond_rows_ = owned_bond_rows(pmb_part_->bonds, partition_);
+  }
   // Ghost copies cost an exchange per step each: beyond a few per owned node the ranks would
   // mostly communicate.
   constexpr double kMostGhostsPerNode = 2.0;
@@ -265,6 +287,14 @@ void Simulation::distribute() {
     os << " (at most " << kMostGhostsPerNode
        << " are sensible: beyond that the ranks mostly exchange halos); run with fewer ranks";
     throw InputError(file_, "", os.str());
+  }
+  if (local_setup_) {
+    // Ghosts have no bonds here, so their calibrated constants come from their owners.
+    for (const auto& field :
+         {properties_.density, properties_.stiffness, properties_.critical_stretch}) {
+      partition_.halo.exchange(field);
+    }
+    return;
   }
   if (ranks == 1) return;
   nodes_ = local_nodes(nodes_, partition_);

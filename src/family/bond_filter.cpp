@@ -64,7 +64,6 @@ BondList remove_filtered_bonds(const BondList& bonds, const VectorField& x,
     }
     kept_offsets[i + 1] = static_cast<std::int64_t>(kept.size());
   }
-  for (auto& c : cut) c /= 2;  // each bond is stored at both ends
   const auto m = static_cast<std::int64_t>(kept.size());
   BondList out{OffsetField("pdimpact::bond_offsets", n + 1),
                IndexField("pdimpact::bond_neighbors", m),

@@ -11,20 +11,18 @@ namespace pdimpact {
 namespace {
 
 /// Nodes binned into cubic cells of edge >= horizon: the family of a node lies in the 27 cells
-/// around its own. The edge grows where the horizon is small against the node spacing (a
-/// short-range contact distance in a thin-layered laminate), so that there are never many more
-/// cells than nodes: the binning costs O(nodes), however far the body has deformed.
+/// around its own. The grid may be a window (`offset`, `dims`) of a larger layout (a rank's part
+/// of the whole body's cells), so that every rank bins a node into the same cell.
 struct CellGrid {
-  double origin[3];
-  double inv_cell;
-  int dims[3];
+  CellLayout layout;
+  int offset[3] = {0, 0, 0};                // the window's first cell along each axis
+  int dims[3] = {0, 0, 0};                  // the window's cells along each axis
   Kokkos::View<int*, MemSpace> cell_start;  // members of cell c: [cell_start(c), cell_start(c+1))
-  Kokkos::View<int*, MemSpace> members;     // node indices, sorted within each cell
+  Kokkos::View<int*, MemSpace> members;     // node indices, sorted by key within each cell
   Kokkos::View<int*, MemSpace> cell_of;     // cell of each node
 
   KOKKOS_INLINE_FUNCTION int axis_cell(double v, int d) const {
-    int c = static_cast<int>((v - origin[d]) * inv_cell);
-    return c < 0 ? 0 : (c >= dims[d] ? dims[d] - 1 : c);
+    return layout.axis_cell(v, d) - offset[d];
   }
 };
 
@@ -60,21 +58,39 @@ void cell_box(const VectorField& x, Binning binning, double lo[3], double hi[3])
   }
 }
 
-CellGrid bin_nodes(const VectorField& x, double horizon, Binning binning) {
+/// The smallest window of `layout` that holds the cells of nodes x.
+CellGrid window(const CellLayout& layout, const VectorField& x) {
   const int n = static_cast<int>(x.extent(0));
   CellGrid grid;
-  double lo[3], hi[3];
-  cell_box(x, binning, lo, hi);
-  double box_volume = 1;
-  for (int d = 0; d < 3; ++d) box_volume *= hi[d] - lo[d] + horizon;
-  const double cell = std::max(horizon, std::cbrt(box_volume / n));
-  grid.inv_cell = 1.0 / cell;
-  long long cells = 1;
+  grid.layout = layout;
   for (int d = 0; d < 3; ++d) {
-    grid.origin[d] = lo[d];
-    grid.dims[d] = static_cast<int>(std::floor((hi[d] - lo[d]) * grid.inv_cell)) + 1;
-    cells *= grid.dims[d];
+    int lo = layout.dims[d], hi = -1;
+    Kokkos::parallel_reduce(
+        "pdimpact::window_min", NodeRange(0, n),
+        KOKKOS_LAMBDA(int i, int& m) {
+          const int c = layout.axis_cell(x(i, d), d);
+          m = c < m ? c : m;
+        },
+        Kokkos::Min<int>(lo));
+    Kokkos::parallel_reduce(
+        "pdimpact::window_max", NodeRange(0, n),
+        KOKKOS_LAMBDA(int i, int& m) {
+          const int c = layout.axis_cell(x(i, d), d);
+          m = c > m ? c : m;
+        },
+        Kokkos::Max<int>(hi));
+    grid.offset[d] = n > 0 ? lo : 0;
+    grid.dims[d] = n > 0 ? hi - lo + 1 : 1;
   }
+  return grid;
+}
+
+/// Nodes x binned into `layout`'s cells, sorted within each cell by key(i).
+CellGrid bin_nodes(const VectorField& x, const CellLayout& layout, const IndexField& key) {
+  const int n = static_cast<int>(x.extent(0));
+  CellGrid grid = window(layout, x);
+  long long cells = 1;
+  for (int d = 0; d < 3; ++d) cells *= grid.dims[d];
   if (cells > 0x7fffffffLL) throw RunError("neighbour search: too many cells for this horizon");
   const int ncell = static_cast<int>(cells);
 
@@ -106,13 +122,14 @@ CellGrid bin_nodes(const VectorField& x, double horizon, Binning binning) {
         const int c = cell_of(i);
         members(start(c) + Kokkos::atomic_fetch_add(&fill(c), 1)) = i;
       });
-  // The fill order above depends on thread timing; sorting each (small) cell makes it not.
+  // The fill order above depends on thread timing; sorting each (small) cell by key makes it
+  // not, and makes it the same on every rank that holds the cell's nodes.
   Kokkos::parallel_for(
       "pdimpact::bin_sort", Kokkos::RangePolicy<ExecSpace>(0, ncell), KOKKOS_LAMBDA(int c) {
         for (int a = start(c) + 1; a < start(c + 1); ++a) {
           const int v = members(a);
           int b = a - 1;
-          while (b >= start(c) && members(b) > v) {
+          while (b >= start(c) && key(members(b)) > key(v)) {
             members(b + 1) = members(b);
             --b;
           }
@@ -151,7 +168,37 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const CellGrid& g, const VectorFie
 
 }  // namespace
 
+CellLayout cell_layout(const double lo[3], const double hi[3], std::int64_t nodes, double horizon) {
+  // The edge grows where the horizon is small against the node spacing (a short-range contact
+  // distance in a thin-layered laminate), so that there are never many more cells than nodes:
+  // the binning costs O(nodes), however far the body has deformed.
+  CellLayout layout;
+  double box_volume = 1;
+  for (int d = 0; d < 3; ++d) box_volume *= hi[d] - lo[d] + horizon;
+  const double cell = std::max(horizon, std::cbrt(box_volume / static_cast<double>(nodes)));
+  layout.inv_cell = 1.0 / cell;
+  for (int d = 0; d < 3; ++d) {
+    layout.origin[d] = lo[d];
+    const double span = std::floor((hi[d] - lo[d]) * layout.inv_cell) + 1;
+    if (!(span < 2147483647.0)) throw RunError("neighbour search: too many cells for this horizon");
+    layout.dims[d] = static_cast<int>(span);
+  }
+  return layout;
+}
+
 BondList build_bond_list(const VectorField& x, double horizon, Binning binning) {
+  const int n = static_cast<int>(x.extent(0));
+  if (n == 0) return build_bond_list(x, IndexField("pdimpact::bond_key", 0), 0, horizon, {});
+  double lo[3], hi[3];
+  cell_box(x, binning, lo, hi);
+  IndexField key(Kokkos::view_alloc("pdimpact::bond_key", Kokkos::WithoutInitializing), n);
+  Kokkos::parallel_for(
+      "pdimpact::bond_key", NodeRange(0, n), KOKKOS_LAMBDA(int i) { key(i) = i; });
+  return build_bond_list(x, key, n, horizon, cell_layout(lo, hi, n, horizon));
+}
+
+BondList build_bond_list(const VectorField& x, const IndexField& key, int rows, double horizon,
+                         const CellLayout& layout) {
   const int n = static_cast<int>(x.extent(0));
   BondList bonds;
   bonds.offsets = OffsetField("pdimpact::bond_offsets", n + 1);
@@ -161,12 +208,12 @@ BondList build_bond_list(const VectorField& x, double horizon, Binning binning) 
     bonds.broken = FlagField("pdimpact::bond_broken", 0);
     return bonds;
   }
-  const CellGrid grid = bin_nodes(x, horizon, binning);
+  const CellGrid grid = bin_nodes(x, layout, key);
   const double horizon2 = horizon * horizon;
 
   OffsetField counts("pdimpact::bond_counts", n + 1);
   Kokkos::parallel_for(
-      "pdimpact::bond_count", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
+      "pdimpact::bond_count", NodeRange(0, rows), KOKKOS_LAMBDA(int i) {
         std::int64_t c = 0;
         for_each_neighbor(grid, x, i, horizon2, [&](int, double) { ++c; });
         counts(i) = c;
@@ -190,7 +237,7 @@ BondList build_bond_list(const VectorField& x, double horizon, Binning binning) 
   auto neighbors = bonds.neighbors;
   auto inv_length = bonds.inv_length;
   Kokkos::parallel_for(
-      "pdimpact::bond_fill", NodeRange(0, n), KOKKOS_LAMBDA(int i) {
+      "pdimpact::bond_fill", NodeRange(0, rows), KOKKOS_LAMBDA(int i) {
         std::int64_t b = offsets(i);
         for_each_neighbor(grid, x, i, horizon2, [&](int j, double r2) {
           neighbors(b) = j;

@@ -37,7 +37,7 @@ NodeSet select_nodes(const std::string& name, const Shape& shape, const Nodes& n
                      double tolerance) {
   auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.x);
   std::vector<int> chosen;
-  for (int i = 0; i < nodes.count; ++i) {
+  for (int i = 0; i < nodes.owned; ++i) {
     if (shape.contains({x(i, 0), x(i, 1), x(i, 2)}, tolerance)) chosen.push_back(i);
   }
   NodeSet set;

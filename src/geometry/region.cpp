@@ -5,10 +5,11 @@
 #include <sstream>
 
 #include "pdimpact/core/error.hpp"
+#include "pdimpact/geometry/node_writer.hpp"
 
 namespace pdimpact {
 
-Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file) {
+void check_regions(const std::vector<Region>& regions, const std::string& file) {
   for (std::size_t a = 0; a < regions.size(); ++a) {
     for (std::size_t b = a + 1; b < regions.size(); ++b) {
       if (regions[b].stringer == static_cast<int>(a)) continue;  // a noodle in its hat's corners
@@ -28,25 +29,13 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
   double total_real = 0;
   for (const auto& r : regions) total_real += r.node_count_real();
   if (!(total_real < 2147483648.0)) throw InputError(file, "Regions", "more than 2^31 nodes");
+}
+
+Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file) {
+  check_regions(regions, file);
   long long total = 0;
   for (const auto& r : regions) total += r.node_count();
-  Nodes nodes;
-  nodes.count = static_cast<int>(total);
-  nodes.owned = nodes.count;
-  nodes.x = VectorField("pdimpact::x", nodes.count);
-  nodes.volume = ScalarField("pdimpact::volume", nodes.count);
-  nodes.material = IndexField("pdimpact::material", nodes.count);
-  nodes.region = IndexField("pdimpact::region", nodes.count);
-  nodes.layer = IndexField("pdimpact::layer", nodes.count);
-  nodes.fiber_angle = ScalarField("pdimpact::fiber_angle", nodes.count);
-  nodes.ply = PlaneField("pdimpact::ply", nodes.count);
-  auto x = Kokkos::create_mirror_view(nodes.x);
-  auto volume = Kokkos::create_mirror_view(nodes.volume);
-  auto material = Kokkos::create_mirror_view(nodes.material);
-  auto region = Kokkos::create_mirror_view(nodes.region);
-  auto layer = Kokkos::create_mirror_view(nodes.layer);
-  auto angle = Kokkos::create_mirror_view(nodes.fiber_angle);
-  auto ply = Kokkos::create_mirror_view(nodes.ply);
+  NodeWriter nodes(static_cast<int>(total));
   int n = 0;
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const Region& g = regions[r];
@@ -62,16 +51,8 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
       z_above -= thickness;
       const double cell_volume = g.spacing[0] * g.spacing[1] * thickness;
       auto place_at = [&](double px, double py, double pz, double v, double p0, double p1) {
-        x(n, 0) = px;
-        x(n, 1) = py;
-        x(n, 2) = pz;
-        volume(n) = v;
-        material(n) = g.material;
-        region(n) = static_cast<int>(r);
-        layer(n) = laminate ? k : -1;
-        angle(n) = laminate ? g.layer_angle[k] : 0.0;
-        ply(n, 0) = p0;
-        ply(n, 1) = p1;
+        nodes.set(n, {px, py, pz, v, g.material, static_cast<int>(r), laminate ? k : -1,
+                      laminate ? g.layer_angle[k] : 0.0, p0, p1, n});
         ++n;
       };
       auto place = [&](double px, double py) { place_at(px, py, z, cell_volume, px, py); };
@@ -112,18 +93,7 @@ Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file
       }
     }
   }
-  Kokkos::deep_copy(nodes.x, x);
-  Kokkos::deep_copy(nodes.volume, volume);
-  Kokkos::deep_copy(nodes.material, material);
-  Kokkos::deep_copy(nodes.region, region);
-  Kokkos::deep_copy(nodes.layer, layer);
-  Kokkos::deep_copy(nodes.fiber_angle, angle);
-  Kokkos::deep_copy(nodes.ply, ply);
-  nodes.global_id = IndexField("pdimpact::global_id", nodes.count);
-  const auto id = nodes.global_id;
-  Kokkos::parallel_for(
-      "pdimpact::global_id", NodeRange(0, nodes.count), KOKKOS_LAMBDA(int i) { id(i) = i; });
-  return nodes;
+  return nodes.finish();
 }
 
 }  // namespace pdimpact

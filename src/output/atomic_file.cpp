@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 #include "pdimpact/core/error.hpp"
 #include "pdimpact/parallel/comm.hpp"
@@ -27,8 +29,24 @@ void write_atomically(const std::string& path,
   }
 }
 
-void write_atomically_together(const std::string& path,
+void write_atomically_together(const std::string& path, double data_bytes,
                                const std::function<void(const std::string&)>& write) {
+  // The free space as rank 0 sees it, on every rank (-1: unknown, then no check).
+  double free_bytes = -1;
+  if (comm::root()) {
+    std::error_code ec;
+    const auto space = std::filesystem::space(std::filesystem::path(path).parent_path(), ec);
+    if (!ec) free_bytes = static_cast<double>(space.available);
+  }
+  free_bytes = comm::max(free_bytes);
+  // HDF5's own structures: a few kB per dataset; the margin covers them with room to spare.
+  const double needed = 1.05 * data_bytes + 256.0 * 1024;
+  if (free_bytes >= 0 && free_bytes < needed) {
+    std::ostringstream os;
+    os << std::setprecision(3) << "cannot write " << path << ": it needs about " << needed / 1048576
+       << " MiB and " << free_bytes / 1048576 << " MiB are free (is the disk full?)";
+    throw RunError(os.str());
+  }
   if (comm::root()) {
     write_atomically(path, write);
     return;

@@ -33,12 +33,18 @@ FieldWriter::FieldWriter(std::string directory, const MeshData& mesh,
   if (comm::root()) make_directory(directory_);
   comm::max(0);  // the directory exists before any rank opens a file in it
   const std::vector<int> material_ids(mesh.material.begin(), mesh.material.end()),
-      region_ids(mesh.region.begin(), mesh.region.end());
+      region_ids(mesh.region.begin(), mesh.region.end()),
+      bond_counts(mesh.stored_bonds.begin(), mesh.stored_bonds.end());
   // Each node a vertex cell (the Polyvertex topology's connectivity: the Xdmf3 readers draw
   // nothing without it).
   std::vector<int> vertices(rows_);
   for (std::int64_t k = 0; k < rows_; ++k) vertices[k] = static_cast<int>(first_row_ + k);
-  write_atomically_together(directory_ + "/mesh.h5", [&](const std::string& path) {
+  // Per node: coordinates, volume, micromodulus, critical stretch (doubles); material, region,
+  // vertex, stored bonds (ints).
+  const double mesh_bytes =
+      node_count_ * (6 * 8.0 + 4 * 4.0) +
+      (body_ ? body_->points.size() * 8.0 + body_->triangles.size() * 4.0 : 0);
+  write_atomically_together(directory_ + "/mesh.h5", mesh_bytes, [&](const std::string& path) {
     H5File file(path, H5File::Mode::Create, true);
     const hsize_t n = node_count_;
     file.dataset_rows("coordinates", H5T_NATIVE_DOUBLE, mesh.coordinates.data(), n, 3, first_row_,
@@ -47,7 +53,13 @@ FieldWriter::FieldWriter(std::string directory, const MeshData& mesh,
     file.dataset_rows("material", H5T_NATIVE_INT, material_ids.data(), n, 1, first_row_, rows_);
     file.dataset_rows("region", H5T_NATIVE_INT, region_ids.data(), n, 1, first_row_, rows_);
     file.dataset_rows("vertices", H5T_NATIVE_INT, vertices.data(), n, 1, first_row_, rows_);
+    file.dataset_rows("micromodulus", H5T_NATIVE_DOUBLE, mesh.micromodulus.data(), n, 1, first_row_,
+                      rows_);
+    file.dataset_rows("critical_stretch", H5T_NATIVE_DOUBLE, mesh.critical_stretch.data(), n, 1,
+                      first_row_, rows_);
+    file.dataset_rows("stored_bonds", H5T_NATIVE_INT, bond_counts.data(), n, 1, first_row_, rows_);
     file.text_attribute("/coordinates", "units", "m");
+    file.text_attribute("/micromodulus", "units", "N/m^6");
     file.text_attribute("/volume", "units", "m^3");
     file.text_attribute("/material", "names", id_names(mesh.material_names));
     file.text_attribute("/region", "names", id_names(mesh.region_names));
@@ -71,7 +83,9 @@ void FieldWriter::write(long step, double time, const std::vector<FieldData>& fi
   std::snprintf(name, sizeof name, "snapshot_%08ld.h5", step);
   const std::string path = directory_ + "/" + name;
   Entry entry{step, time, name, {}};
-  write_atomically_together(path, [&](const std::string& temporary) {
+  double bytes = body_ ? 2 * body_->points.size() * 8.0 : 0;  // impactor points, velocities
+  for (const auto& f : fields) bytes += 8.0 * node_count_ * f.components;
+  write_atomically_together(path, bytes, [&](const std::string& temporary) {
     H5File file(temporary, H5File::Mode::Create, true);
     file.attribute("time", time);
     file.integer_attribute("step", step);
@@ -133,7 +147,12 @@ void FieldWriter::write_xdmf() const {
         << "</DataItem>\n    </Attribute>\n";
     }
     for (const auto& [field, type] : std::vector<std::pair<std::string, std::string>>{
-             {"volume", "Float\" Precision=\"8"}, {"material", "Int"}, {"region", "Int"}}) {
+             {"volume", "Float\" Precision=\"8"},
+             {"material", "Int"},
+             {"region", "Int"},
+             {"micromodulus", "Float\" Precision=\"8"},
+             {"critical_stretch", "Float\" Precision=\"8"},
+             {"stored_bonds", "Int"}}) {
       x << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
         << "     <DataItem Dimensions=\"" << n << "\" NumberType=\"" << type
         << "\" Format=\"HDF\">mesh.h5:/" << field << "</DataItem>\n    </Attribute>\n";

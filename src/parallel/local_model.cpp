@@ -26,11 +26,10 @@ View take_rows(const View& v, const std::vector<Index>& rows) {
 
 }  // namespace
 
-Nodes local_nodes(const Nodes& nodes, const Partition& p) {
-  const auto& rows = p.local_to_global;
+Nodes take_node_rows(const Nodes& nodes, const std::vector<int>& rows, int owned) {
   Nodes local;
-  local.count = p.local_count();
-  local.owned = p.owned;
+  local.count = static_cast<int>(rows.size());
+  local.owned = owned;
   local.x = take_rows(nodes.x, rows);
   local.volume = take_rows(nodes.volume, rows);
   local.material = take_rows(nodes.material, rows);
@@ -38,8 +37,12 @@ Nodes local_nodes(const Nodes& nodes, const Partition& p) {
   local.layer = take_rows(nodes.layer, rows);
   local.fiber_angle = take_rows(nodes.fiber_angle, rows);
   local.ply = take_rows(nodes.ply, rows);
-  local.global_id = to_device(rows, "pdimpact::global_id");
+  local.global_id = take_rows(nodes.global_id, rows);
   return local;
+}
+
+Nodes local_nodes(const Nodes& nodes, const Partition& p) {
+  return take_node_rows(nodes, p.local_to_global, p.owned);
 }
 
 /// The owned nodes' bonds (`bond_of`: their rows in `bonds`) with partners renumbered to local

@@ -1,6 +1,7 @@
 #include "pdimpact/parallel/partition.hpp"
 
 #include <algorithm>
+#include <functional>
 
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/decomposition.hpp"
@@ -60,18 +61,27 @@ Partition make_partition(const VectorField& x, const BondList& bonds, int ranks,
   }
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  for (const auto& [q, g] : ghosts) {
+    p.global_to_local[g] = p.local_count();
+    p.local_to_global.push_back(g);
+  }
+  p.halo = connect_halo(ghosts, p.owned, ranks, [&](int g) { return p.global_to_local[g]; });
+  return p;
+}
 
+Halo connect_halo(const std::vector<std::pair<int, int>>& ghosts, int first_ghost_row, int ranks,
+                  const std::function<int(int)>& owned_row) {
   std::vector<Halo::Neighbor> halo;
   std::vector<std::vector<std::int64_t>> wanted(ranks);
+  int row = first_ghost_row;
   for (const auto& [q, g] : ghosts) {
     if (halo.empty() || halo.back().rank != q) {
       halo.emplace_back();
       halo.back().rank = q;
-      halo.back().receive_begin = p.local_count();
+      halo.back().receive_begin = row;
     }
     ++halo.back().receive_count;
-    p.global_to_local[g] = p.local_count();
-    p.local_to_global.push_back(g);
+    ++row;
     wanted[q].push_back(g);
   }
   // Each owner learns which of its nodes every other rank holds as ghosts, in that rank's order.
@@ -82,14 +92,60 @@ Partition make_partition(const VectorField& x, const BondList& bonds, int ranks,
     if (it == halo.end()) {
       halo.emplace_back();
       halo.back().rank = q;
-      halo.back().receive_begin = p.local_count();
+      halo.back().receive_begin = row;
       it = halo.end() - 1;
     }
-    for (auto g : requested[q]) it->send.push_back(p.global_to_local[g]);
+    for (auto g : requested[q]) it->send.push_back(owned_row(static_cast<int>(g)));
   }
   std::sort(halo.begin(), halo.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
-  p.halo = Halo(std::move(halo));
-  return p;
+  return Halo(std::move(halo));
+}
+void number_owned_bonds(Partition& p, const BondList& bonds, long long total_nodes) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), bonds.offsets);
+  p.bond_count.assign(p.owned, 0);
+  for (int i = 0; i < p.owned; ++i) p.bond_count[i] = static_cast<int>(offsets(i + 1) - offsets(i));
+  const std::vector<int> ids(p.local_to_global.begin(), p.local_to_global.begin() + p.owned);
+  p.first_bond = global_first_bonds(ids, p.bond_count, total_nodes);
+}
+
+std::vector<std::int64_t> global_first_bonds(const std::vector<int>& ids,
+                                             const std::vector<int>& bond_counts,
+                                             long long total_nodes) {
+  // Global ids are dealt to the ranks in equal consecutive blocks; each block's owner sums the
+  // counts it receives, and the blocks' totals are scanned in rank order.
+  const int ranks = comm::size();
+  const long long block = (total_nodes + ranks - 1) / std::max(ranks, 1);
+  auto block_of = [&](int g) { return static_cast<int>(g / std::max(block, 1LL)); };
+  std::vector<std::vector<std::int64_t>> send(ranks);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    send[block_of(ids[k])].insert(send[block_of(ids[k])].end(), {ids[k], bond_counts[k]});
+  }
+  const auto received = comm::exchange(send);
+  const long long first_id = block * comm::rank();
+  std::vector<std::int64_t> first(
+      static_cast<std::size_t>(std::max(0LL, std::min(block, total_nodes - first_id))) + 1, 0);
+  for (const auto& from : received) {
+    for (std::size_t k = 0; k < from.size(); k += 2) first[from[k] - first_id + 1] = from[k + 1];
+  }
+  for (std::size_t k = 1; k < first.size(); ++k) first[k] += first[k - 1];
+  const std::vector<std::int64_t> totals =
+      comm::all_gather(std::vector<std::int64_t>{first.back()});
+  std::int64_t before = 0;
+  for (int q = 0; q < comm::rank(); ++q) before += totals[q];
+  std::vector<std::vector<std::int64_t>> reply(ranks);
+  for (int q = 0; q < ranks; ++q) {
+    for (std::size_t k = 0; k < received[q].size(); k += 2) {
+      reply[q].push_back(before + first[received[q][k] - first_id]);
+    }
+  }
+  const auto answers = comm::exchange(reply);
+  std::vector<std::int64_t> result(ids.size());
+  std::vector<std::size_t> next(ranks, 0);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const int q = block_of(ids[k]);
+    result[k] = answers[q][next[q]++];
+  }
+  return result;
 }
 
 }  // namespace pdimpact

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "pdimpact/parallel/comm.hpp"
+
 namespace pdimpact {
 
 input::SchemaPtr boundary_condition_schema() {
@@ -98,7 +100,7 @@ BoundaryCondition read_boundary_condition(const input::Section& s,
   } else {
     bc.type = BoundaryCondition::Type::Delaminated;
   }
-  if (node_sets[bc.node_set].size() == 0) {
+  if (comm::max(node_sets[bc.node_set].size()) == 0) {  // each rank may hold part of the set
     s.fail("Node Set", "node set '" + node_sets[bc.node_set].name +
                            "' holds no nodes; check its shape against the regions");
   }

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "pdimpact/parallel/comm.hpp"
+#include "pdimpact/parallel/lattice_partition.hpp"
+#include "pdimpact/parallel/local_lattice_model.hpp"
 
 namespace pdimpact {
 
@@ -21,7 +23,7 @@ constexpr double kBytesPerStoredBond = 24;
 constexpr int kMostOffsets = 150;
 }  // namespace
 
-MemoryEstimate estimate_memory(const std::vector<Region>& regions, double horizon) {
+MemoryEstimate estimate_memory(const std::vector<Region>& regions, double horizon, int ranks) {
   MemoryEstimate e;
   for (const Region& r : regions) {
     const double n = r.node_count_real();
@@ -49,6 +51,16 @@ MemoryEstimate estimate_memory(const std::vector<Region>& regions, double horizo
     }
     e.nodes += n;
     e.stored_bonds += n * neighbours;
+  }
+  if (ranks > 1 && builds_local_part(regions) && e.nodes > 0) {
+    const LatticePartition parts(regions, ranks);
+    double most_near = 0, most_owned = 0;
+    for (int r = 0; r < ranks; ++r) {
+      most_near = std::max(most_near, static_cast<double>(parts.nodes_near(r, horizon)));
+      most_owned = std::max(most_owned, static_cast<double>(parts.nodes(r)));
+    }
+    e.stored_bonds *= most_owned / e.nodes;
+    e.nodes = most_near;
   }
   e.bytes = kProcessBytes + e.nodes * kBytesPerNode + e.stored_bonds * kBytesPerStoredBond;
   return e;

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/setup/laminate_input.hpp"
 #include "pdimpact/setup/material_input.hpp"
 #include "pdimpact/setup/region_input.hpp"
@@ -36,8 +37,8 @@ void note_adjusted_spacing(const input::Section& section, const Region& region, 
 
 /// A warning for a horizon larger than the whole body.
 void note_horizon_beyond_body(const std::vector<Region>& regions, double horizon,
-                             const input::Section& discretization,
-                             std::vector<std::string>& warnings) {
+                              const input::Section& discretization,
+                              std::vector<std::string>& warnings) {
   std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const Region& r : regions) {
     for (int d = 0; d < 3; ++d) {
@@ -120,7 +121,7 @@ ModelDescription describe_model(const input::Section& root) {
   note_horizon_beyond_body(m.regions, m.horizon, disc, m.warnings);
   for (const auto& r : m.regions) (r.laminate >= 0 ? m.any_laminate : m.any_pmb) = true;
   if (m.any_laminate && m.any_pmb) resolve_interface_materials(m.regions, regions, pmb_names);
-  m.memory_estimate = estimate_memory(m.regions, m.horizon);
+  m.memory_estimate = estimate_memory(m.regions, m.horizon, comm::size());
   m.memory_limit = memory_limit_bytes(disc.integer("Memory Limit MiB"));
   if (m.memory_limit > 0 && m.memory_estimate.bytes > m.memory_limit) {
     std::ostringstream os;

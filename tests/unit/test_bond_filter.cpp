@@ -77,7 +77,7 @@ void expect_filtered(double plane) {
   ASSERT_GT(crossing, 0);
   EXPECT_EQ(pairs(kept), expected);  // no crossing bond kept, none other lost, same order
   ASSERT_EQ(cut.size(), 1u);
-  EXPECT_EQ(2 * cut[0], crossing);
+  EXPECT_EQ(cut[0], crossing);
   std::set<std::pair<int, int>> stored;
   for (const auto& bond : expected) stored.insert(bond.first);
   for (const auto& [i, j] : stored) EXPECT_TRUE(stored.count({j, i})) << i << "-" << j;

@@ -132,7 +132,10 @@ class Simulation {
   std::size_t bond_bytes() const;
 
  private:
-  /// Cuts the model down to this rank's partition; refuses more ranks than the model can use.
+  /// A PMB deck of plain lattices: builds only this rank's part of the nodes and bonds.
+  void build_local_part();
+  /// Cuts the model down to this rank's partition (a whole-model set-up) or completes the ghost
+  /// properties (a local one); refuses more ranks than the model can use.
   void distribute();
   /// The bond models over this rank's bonds: the lamina model or the pure PMB one, then a mixed
   /// deck's PMB part.
@@ -185,6 +188,8 @@ class Simulation {
   Nodes nodes_;
   BondList bonds_;
   Partition partition_;
+  // Set up by build_local_part: nodes_ and bonds_ are this rank's part from the start.
+  bool local_setup_ = false;
   int global_nodes_ = 0;
   std::int64_t global_stored_bonds_ = 0;
   NodeProperties properties_;

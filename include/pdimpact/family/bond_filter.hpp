@@ -26,7 +26,8 @@ struct BondFilter {
 bool crosses(const BondFilter& filter, const double p[3], const double q[3]);
 
 /// `bonds` without every bond (both stored copies) that crosses a filter, in the same order.
-/// `cut[f]`: the bonds filter f cut (a bond crossing several is counted for the first).
+/// `cut[f]`: the stored bonds filter f cut, each bond at both its ends where both are rows of
+/// `bonds` (a bond crossing several filters is counted for the first).
 BondList remove_filtered_bonds(const BondList& bonds, const VectorField& x,
                                const std::vector<BondFilter>& filters,
                                std::vector<std::int64_t>& cut);

@@ -28,7 +28,7 @@ struct NodeSet {
   int size() const { return static_cast<int>(nodes.extent(0)); }
 };
 
-/// Selects the nodes in `shape`; `tolerance` [m] widens boundaries against round-off.
+/// Selects the owned nodes in `shape`; `tolerance` [m] widens boundaries against round-off.
 NodeSet select_nodes(const std::string& name, const Shape& shape, const Nodes& nodes,
                      double tolerance);
 

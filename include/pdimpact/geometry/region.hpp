@@ -72,8 +72,11 @@ struct Region {
   }
 };
 
-/// Fills the regions' lattices, in deck order. Throws InputError when two regions overlap (a
-/// noodle lies inside its stringer's bounding box by design).
+/// Throws InputError when two regions overlap (a noodle lies inside its stringer's bounding box
+/// by design) or the model has 2^31 nodes or more.
+void check_regions(const std::vector<Region>& regions, const std::string& file);
+
+/// Fills the regions' lattices, in deck order (check_regions first).
 Nodes generate_nodes(const std::vector<Region>& regions, const std::string& file);
 
 }  // namespace pdimpact

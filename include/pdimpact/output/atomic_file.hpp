@@ -11,8 +11,11 @@ namespace pdimpact::output {
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
 /// The same for a file every MPI rank writes together (parallel HDF5): all ranks call `write`,
-/// which must end with the file closed by all; rank 0 then renames it.
-void write_atomically_together(const std::string& path,
+/// which must end with the file closed by all; rank 0 then renames it. `data_bytes`: what the
+/// file's datasets hold (all ranks together); a file that would not fit in the free space is
+/// refused before it is opened, as HDF5 cannot recover from a disk that fills while it closes
+/// a file (it keeps the file open and can crash or hang when MPI ends). Collective.
+void write_atomically_together(const std::string& path, double data_bytes,
                                const std::function<void(const std::string&)>& write);
 
 /// Writes `text` to `path` atomically.

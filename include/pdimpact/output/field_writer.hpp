@@ -30,6 +30,10 @@ struct FieldData {
 struct MeshData {
   int node_count = 0;
   std::vector<double> coordinates, volume, material, region;
+  // The set-up's per-node results: the bond constant with its calibration (PMB: the
+  // micromodulus c; laminate nodes: their matrix bonds' c0) [N/m^6], the critical stretch s0
+  // with any scatter (inf: never breaks) and the bonds stored at the node.
+  std::vector<double> micromodulus, critical_stretch, stored_bonds;
   std::vector<std::string> material_names, region_names;  // by id
 };
 

@@ -12,6 +12,8 @@
 namespace pdimpact {
 
 Nodes local_nodes(const Nodes& nodes, const Partition& p);
+/// The nodes at `rows` (global ids included), the first `owned` of them owned.
+Nodes take_node_rows(const Nodes& nodes, const std::vector<int>& rows, int owned);
 BondList local_bonds(const BondList& bonds, const Partition& p);
 /// The same for a list whose owned rows (owned_bond_rows) are `rows` (a mixed deck's PMB part).
 BondList local_bonds(const BondList& bonds, const Partition& p,
