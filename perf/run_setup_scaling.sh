@@ -5,10 +5,29 @@
 # collective calls) and the peak RSS (the largest rank's). On a 2-core machine the ranks beyond
 # 2 are oversubscribed: the memory and CPU figures mean what they say, the wall times mostly
 # how many cores there are.
-# usage: perf/run_setup_scaling.sh [build directory] [nodes per side]   (defaults: build, 60)
+# With a deck instead of a side, the deck's set-up (`pdimpact check`) under /usr/bin/time: the
+# largest rank's peak RSS and CPU time.
+# usage: perf/run_setup_scaling.sh [build directory] [nodes per side | deck.xml]
+#        (defaults: build, 60)
 set -euo pipefail
 build=${1:-build}
 side=${2:-60}
+if [[ "$side" == *.xml ]]; then
+  [ -x /usr/bin/time ] || { echo "needs /usr/bin/time (apt-get install time)" >&2; exit 1; }
+  printf '%-6s %-16s %-24s %s\n' ranks "set-up CPU [s]" "peak RSS per rank [MiB]" "of 1 rank's"
+  one=""
+  for ranks in 1 2 4 8; do
+    # One "RSS <KiB> CPU <s>" line per rank on stderr; the largest of each.
+    figures=$(mpirun --allow-run-as-root --oversubscribe -np "$ranks" -x OMP_NUM_THREADS=1 \
+      -x OMP_PROC_BIND=false /usr/bin/time -f "RSS %M CPU %U" "$build/src/pdimpact" check "$side" \
+      2>&1 >/dev/null | awk '/^RSS /{if ($2 > m) m = $2; if ($4 > c) c = $4} END{print m / 1024, c}')
+    read -r rss cpu <<<"$figures"
+    [ -n "$one" ] || one=$rss
+    printf '%-6s %-16s %-24s %s\n' "$ranks" "$cpu" "$rss" \
+      "$(awk -v a="$rss" -v b="$one" 'BEGIN{printf "%.2f", a / b}')"
+  done
+  exit 0
+fi
 exe="$build/perf/pdimpact_bench_pmb_cube"
 [ -x "$exe" ] || { echo "no $exe: build the project first (see README)" >&2; exit 1; }
 mpi=(mpirun --allow-run-as-root --oversubscribe)

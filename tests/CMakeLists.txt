@@ -194,6 +194,12 @@ add_test(NAME mpi_1_vs_3_ranks_pmb_local_setup
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/pmb_two_lattices.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_local_setup
           --mpiexec ${PDIMPACT_MPIEXEC_3})
+# A laminate built per rank: a double cantilever beam whose pre-crack (Delaminated) crosses the
+# ranks' cuts (the node set's ghosts mark their bonds too).
+add_test(NAME mpi_1_vs_3_ranks_laminate_delaminated
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/delamination/dcb.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_dcb
+          --mpiexec ${PDIMPACT_MPIEXEC_3} --end-time "60 us")
 add_test(NAME mpi_1_vs_2_ranks_rate_term
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_rate

@@ -57,8 +57,18 @@ Simulation::Simulation(const input::Deck& deck)
   }
   apply_bond_filters(root.sublist("Bond Filters"));
   if (any_laminate) {
-    lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_);
-    set_interply_reference(*lamina_, nodes_.x, nodes_.volume, nodes_.count);
+    PartExchange exchange;
+    if (local_setup_) {
+      exchange.max = [](std::vector<double>& values) {
+        const std::vector<double> all = comm::all_gather(values);
+        for (std::size_t k = 0; k < all.size(); ++k) {
+          values[k % values.size()] = std::max(values[k % values.size()], all[k]);
+        }
+      };
+      exchange.ghosts = [this](const ScalarField& field) { partition_.halo.exchange(field); };
+    }
+    lamina_ = build_lamina_model(nodes_, bonds_, regions_, laminae_, horizon_, file_, exchange);
+    set_interply_reference(*lamina_, nodes_.x, nodes_.volume, nodes_.owned, partition_.halo);
     if (any_pmb) pmb_part_ = build_pmb_part(nodes_, bonds_, materials_, regions_, horizon_);
     bonds_ = lamina_->bonds;
     properties_ = lamina_properties(nodes_, *lamina_, laminae_, regions_);
@@ -71,21 +81,23 @@ Simulation::Simulation(const input::Deck& deck)
   }
 
   const input::Section sets = root.sublist("Node Sets");
-  const double tolerance = 1e-6 * grid_spacing_;
   for (const auto& name : sets.sublist_names()) {
-    node_sets_.push_back(select_nodes(name, read_shape(sets.sublist(name)), nodes_, tolerance));
+    node_sets_.push_back(
+        select_nodes(name, read_shape(sets.sublist(name)), nodes_, node_set_tolerance()));
   }
   const input::Section bcs = root.sublist("Boundary Conditions");
   for (const auto& name : bcs.sublist_names()) {
     conditions_.push_back(read_boundary_condition(bcs.sublist(name), node_sets_));
     if (conditions_.back().type == BoundaryCondition::Type::NoFailure) {
       if (!lamina_) bcs.sublist(name).fail("Type", "No Failure applies to laminate regions only");
-      disable_failure(*lamina_, node_sets_[conditions_.back().node_set].nodes, nodes_.count);
+      disable_failure(*lamina_, set_with_ghosts(sets, conditions_.back().node_set), nodes_.count);
     }
     if (conditions_.back().type == BoundaryCondition::Type::Delaminated) {
       if (!lamina_) bcs.sublist(name).fail("Type", "Delaminated applies to laminate regions only");
       const auto& set = node_sets_[conditions_.back().node_set];
-      if (delaminate(*lamina_, set.nodes, nodes_.count) == 0) {
+      const std::int64_t cut =
+          delaminate(*lamina_, set_with_ghosts(sets, conditions_.back().node_set), nodes_.count);
+      if (comm::max(cut > 0 ? 1 : 0) == 0) {
         bcs.sublist(name).fail("Node Set", "node set '" + set.name +
                                                "' holds no interply bond (both ends in the set) "
                                                "to delaminate");
@@ -189,6 +201,14 @@ Simulation::Simulation(const input::Deck& deck)
     extension_chunk_ = time.extension_chunk;
     max_steps_ = time.max_steps;
   }
+}
+
+IndexField Simulation::set_with_ghosts(const input::Section& sets, int set) const {
+  if (!local_setup_) return node_sets_[set].nodes;  // the whole model is still here
+  Nodes every_row = nodes_;
+  every_row.owned = nodes_.count;
+  const std::string& name = node_sets_[set].name;
+  return select_nodes(name, read_shape(sets.sublist(name)), every_row, node_set_tolerance()).nodes;
 }
 
 void Simulation::fit_noodle_spacing() {

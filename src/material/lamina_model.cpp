@@ -217,7 +217,7 @@ std::int64_t delaminate(LaminaModel& model, const IndexField& nodes, int count) 
 LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
                                const std::vector<Region>& regions,
                                const std::vector<LaminaMaterial>& laminae, double horizon,
-                               const std::string& file) {
+                               const std::string& file, const PartExchange& exchange) {
   const int n = nodes.count;
   auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.x);
   auto volume = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.volume);
@@ -286,8 +286,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   std::vector<std::int64_t> new_offsets(n + 1, 0);
   std::vector<int> new_neighbors;
   std::vector<double> new_inv_length, micro, limit_t, limit_c;
-  std::vector<double> toughness_I, toughness_II;  // per bond: G A of interply bonds [J]
-  double strength[4] = {1e300, 0, 1e300, 0};      // effective N min, max, S min, max
+  double strength[4] = {1e300, 0, 1e300, 0};  // effective N min, max, S min, max
   std::vector<Flag> family;
   std::vector<std::int64_t> interply_begin(n, 0);
   for (int i = 0; i < n; ++i) {
@@ -310,20 +309,17 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
         const double d[2] = {ply(j, 0) - ply(i, 0), ply(j, 1) - ply(i, 1)};
         const double r = 1.0 / inv_length(b);
         // Stores a bond i -> j of this neighbour pair.
-        auto keep = [&](std::uint8_t f, double c, double tension, double compression,
-                        double toughness_i, double toughness_ii) {
+        auto keep = [&](std::uint8_t f, double c, double tension, double compression) {
           new_neighbors.push_back(j);
           new_inv_length.push_back(inv_length(b));
           micro.push_back(c);
           family.push_back(f);
           limit_t.push_back(tension);
           limit_c.push_back(compression);
-          toughness_I.push_back(toughness_i);
-          toughness_II.push_back(toughness_ii);
         };
         if (same_layer) {
           for (const auto& bond : ci.in_layer_bonds(d[0], d[1], mat)) {
-            keep(bond.family, bond.micromodulus, bond.tension, bond.compression, 0, 0);
+            keep(bond.family, bond.micromodulus, bond.tension, bond.compression);
             m_node[i] += r * r * volume(j);
           }
         } else if (bonded_across || (std::abs(layer(j) - layer(i)) == 1 &&
@@ -348,13 +344,43 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
           strength[1] = std::max(strength[1], n_eff);
           strength[2] = std::min(strength[2], s_eff);
           strength[3] = std::max(strength[3], s_eff);
-          keep(kInterplyBond, c, n_eff * area / (c * vv), s_eff * area / vv,
-               mat.mode_I_toughness * area, mat.mode_II_toughness * area);
+          keep(kInterplyBond, c, n_eff * area / (c * vv), s_eff * area / vv);
         }
       }
     }
   }
   new_offsets[n] = static_cast<std::int64_t>(new_neighbors.size());
+  // Each laminate region's node layers, numbered across regions: the keys of the maxima below,
+  // the same on every rank whatever nodes it holds.
+  std::vector<int> first_layer(regions.size(), 0);
+  int layers = 0;
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    first_layer[r] = layers;
+    if (regions[r].laminate >= 0) layers += regions[r].counts[2];
+  }
+  auto layer_key = [&](int i) { return first_layer[region(i)] + layer(i); };
+  // The owners' values of a per-node quantity in the ghost rows.
+  auto complete_ghosts = [&](std::vector<double>& values, const char* label) {
+    if (nodes.owned == n) return;
+    const ScalarField field = to_device(values, label);
+    exchange.ghosts(field);
+    const auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), field);
+    values.assign(host.data(), host.data() + n);
+  };
+  {
+    std::vector<double> range{-strength[0], strength[1], -strength[2], strength[3]};
+    exchange.max(range);
+    strength[0] = -range[0];
+    strength[1] = range[1];
+    strength[2] = -range[2];
+    strength[3] = range[3];
+  }
+  complete_ghosts(m_node, "pdimpact::lamina_weighted_volume");
+  auto any_rank = [&](bool here) {
+    std::vector<double> v{here ? 1.0 : 0.0};
+    exchange.max(v);
+    return v[0] > 0;
+  };
 
   model.bonds.offsets = to_device(new_offsets, "pdimpact::lamina_offsets");
   model.bonds.neighbors = to_device(new_neighbors, "pdimpact::lamina_neighbors");
@@ -368,23 +394,27 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   // A bond takes the mean factor of its two ends, so both copies stay equal.
   {
     std::vector<double> moment[2] = {std::vector<double>(n, 0), std::vector<double>(n, 0)};
-    std::map<std::tuple<int, int, int>, double> interior;  // (region, layer, family) -> max
+    std::vector<double> interior(2 * static_cast<std::size_t>(layers), 0);  // per layer, family
     for (int i = 0; i < n; ++i) {
       for (auto b = new_offsets[i]; b < new_offsets[i + 1]; ++b) {
         if (family[b] == kInterplyBond) continue;
         moment[family[b] - 1][i] += micro[b] / new_inv_length[b] * volume(new_neighbors[b]);
       }
+      if (layer(i) < 0) continue;
       for (int f = 0; f < 2; ++f) {
-        double& best = interior[{region(i), layer(i), f}];
+        double& best = interior[2 * layer_key(i) + f];
         best = std::max(best, moment[f][i]);
       }
     }
+    exchange.max(interior);
+    complete_ghosts(moment[0], "pdimpact::lamina_fiber_moment");
+    complete_ghosts(moment[1], "pdimpact::lamina_matrix_moment");
     for (int i = 0; i < n; ++i) {
       for (auto b = new_offsets[i]; b < new_offsets[i + 1]; ++b) {
         if (family[b] == kInterplyBond) continue;
         const int f = family[b] - 1, j = new_neighbors[b];
-        const double gi = interior[{region(i), layer(i), f}] / moment[f][i];
-        const double gj = interior[{region(j), layer(j), f}] / moment[f][j];
+        const double gi = interior[2 * layer_key(i) + f] / moment[f][i];
+        const double gj = interior[2 * layer_key(j) + f] / moment[f][j];
         micro[b] *= 0.5 * (gi + gj);
       }
     }
@@ -396,7 +426,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   // a quadratic misses.
   {
     std::vector<double> moment(n, 0), c(n, 0);
-    std::map<std::pair<int, int>, double> interior;  // (region, layer) -> max
+    std::vector<double> interior(layers, 0);  // per layer: the largest moment
     for (int i = 0; i < n; ++i) {
       if (layer(i) < 0) continue;
       for (auto b = new_offsets[i]; b < interply_begin[i]; ++b) {
@@ -404,18 +434,20 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
         const double d0 = ply(j, 0) - ply(i, 0), d1 = ply(j, 1) - ply(i, 1);
         moment[i] += volume(j) * 0.5 * (d0 * d0 + d1 * d1) * new_inv_length[b];
       }
-      double& best = interior[{region(i), layer(i)}];
+      double& best = interior[layer_key(i)];
       best = std::max(best, moment[i]);
     }
+    exchange.max(interior);
     for (int i = 0; i < n; ++i) {
       if (layer(i) < 0) continue;
       const LaminaMaterial& mat = laminae[regions[region(i)].material];
-      const double s = interior[{region(i), layer(i)}];
+      const double s = interior[layer_key(i)];
       const bool stacked = interply_begin[i] < new_offsets[i + 1];  // has a frame
       if (s > 0 && stacked) c[i] = mat.hourglass_stiffness * 0.5 * (mat.G13 + mat.G23) / s;
     }
+    complete_ghosts(c, "pdimpact::lamina_hourglass");
     model.hourglass = to_device(c, "pdimpact::lamina_hourglass");
-    model.has_hourglass = std::any_of(c.begin(), c.end(), [](double v) { return v > 0; });
+    model.has_hourglass = any_rank(std::any_of(c.begin(), c.end(), [](double v) { return v > 0; }));
     model.fit_length = horizon;
     model.fit = Kokkos::View<double* [5], Kokkos::LayoutRight, MemSpace>("pdimpact::lamina_fit", n);
     model.fit_normal_gradient = Kokkos::View<double* [4], Kokkos::LayoutRight, MemSpace>(
@@ -449,9 +481,9 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.breakage_energy = ScalarField("pdimpact::lamina_breakage_energy", n);
   model.theta = ScalarField("pdimpact::lamina_theta", n);
   model.dilatation_term = ScalarField("pdimpact::lamina_dilatation_term", n);
-  model.has_rate = std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; });
-  model.has_interply =
-      std::any_of(family.begin(), family.end(), [](Flag f) { return f == kInterplyBond; });
+  model.has_rate = any_rank(std::any_of(tau.begin(), tau.end(), [](double t) { return t > 0; }));
+  model.has_interply = any_rank(
+      std::any_of(family.begin(), family.end(), [](Flag f) { return f == kInterplyBond; }));
   model.layer = Kokkos::View<double* [20], Kokkos::LayoutRight, MemSpace>("pdimpact::layer", n);
   model.frame_stress =
       Kokkos::View<double* [6], Kokkos::LayoutRight, MemSpace>("pdimpact::frame_stress", n);
@@ -460,29 +492,30 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   std::vector<std::int64_t> slot(n + 1, 0);
   for (int i = 0; i < n; ++i) slot[i + 1] = slot[i] + new_offsets[i + 1] - interply_begin[i];
   model.interply_slot = to_device(slot, "pdimpact::lamina_interply_slot");
-  // Pair ids: numbered from the lower node; the upper node's copy finds its partner bond.
+  // Pair ids in the order their first copy comes (on the whole model: the lower node's, as
+  // rows go in global order); both copies of a pair held here share it. Each pair's toughness
+  // G A from its lower node's lamina and spacing.
+  const auto id = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.global_id);
   std::vector<int> pair(slot[n], -1);
-  std::vector<double> toughness;  // per pair: G_Ic A, G_IIc A
-  int pairs = 0;
-  for (int i = 0; i < n; ++i) {
-    for (auto b = interply_begin[i]; b < new_offsets[i + 1]; ++b) {
-      if (new_neighbors[b] > i) {
-        pair[slot[i] + b - interply_begin[i]] = pairs++;
-        toughness.push_back(toughness_I[b]);
-        toughness.push_back(toughness_II[b]);
-      }
-    }
-  }
+  std::vector<double> toughness;                    // per pair: G_Ic A, G_IIc A
+  std::map<std::pair<int, int>, int> pair_of_ends;  // (lower, upper global id) -> pair
   for (int i = 0; i < n; ++i) {
     for (auto b = interply_begin[i]; b < new_offsets[i + 1]; ++b) {
       const int j = new_neighbors[b];
-      if (j > i) continue;
-      for (auto c = interply_begin[j]; c < new_offsets[j + 1]; ++c) {
-        if (new_neighbors[c] == i)
-          pair[slot[i] + b - interply_begin[i]] = pair[slot[j] + c - interply_begin[j]];
+      const bool i_lower = id(i) < id(j);
+      const auto ends = i_lower ? std::make_pair(id(i), id(j)) : std::make_pair(id(j), id(i));
+      const auto [it, added] = pair_of_ends.emplace(ends, static_cast<int>(pair_of_ends.size()));
+      if (added) {
+        const int lower = i_lower ? i : j;
+        const Region& g = regions[region(lower)];
+        const double area = g.spacing[0] * g.spacing[0];
+        toughness.push_back(laminae[g.material].mode_I_toughness * area);
+        toughness.push_back(laminae[g.material].mode_II_toughness * area);
       }
+      pair[slot[i] + b - interply_begin[i]] = it->second;
     }
   }
+  const int pairs = static_cast<int>(pair_of_ends.size());
   model.interply_pair = to_device(pair, "pdimpact::lamina_interply_pair");
   model.interply_reference = VectorField("pdimpact::lamina_interply_reference", pairs);
   model.interply_toughness = PlaneField("pdimpact::lamina_interply_toughness", pairs);
@@ -497,7 +530,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.pair_result = Kokkos::View<double* [11], Kokkos::LayoutRight, MemSpace>(
       "pdimpact::lamina_pair_result", pairs);
   model.pair_broken = FlagField("pdimpact::lamina_pair_broken", pairs);
-  model.owned = n;
+  model.owned = nodes.owned;
   model.global_id = nodes.global_id;
   return model;
 }

@@ -32,8 +32,11 @@ CellLayout body_cell_layout(const std::vector<Region>& regions, double horizon) 
 }
 
 bool builds_local_part(const std::vector<Region>& regions) {
-  return std::all_of(regions.begin(), regions.end(),
-                     [](const Region& r) { return r.laminate < 0 && is_plain_lattice(r); });
+  const bool laminates =
+      std::any_of(regions.begin(), regions.end(), [](const Region& r) { return r.laminate >= 0; });
+  return std::all_of(regions.begin(), regions.end(), [&](const Region& r) {
+    return is_plain_lattice(r) && (r.laminate >= 0) == laminates;
+  });
 }
 
 LocalLatticeModel build_local_lattice_model(const std::vector<Region>& regions, double horizon,

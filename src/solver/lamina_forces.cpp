@@ -1,5 +1,6 @@
 #include "pdimpact/solver/lamina_forces.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "pdimpact/core/math.hpp"
@@ -894,11 +895,59 @@ void account_refit(const LaminaView& v, int count, const Halo& halo) {
       KOKKOS_LAMBDA(int i) { v.refit_pairs(i); });
 }
 
+/// For each in-layer bond b of an owned node i to a ghost j: its partner copy's
+/// fit_reference(c, 0), from j's owner (c: the first of j's in-layer bonds to i). Collective.
+template <class HostReference>
+void fetch_partner_residuals(const LaminaModel& m, int owned, const Halo& halo,
+                             const HostReference& reference) {
+  const int ranks = comm::size();
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.offsets);
+  auto begin = Kokkos::create_mirror_view_and_copy(HostSpace(), m.interply_begin);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), m.bonds.neighbors);
+  auto id = Kokkos::create_mirror_view_and_copy(HostSpace(), m.global_id);
+  const int rows = static_cast<int>(id.extent(0));
+  std::vector<int> owner(rows, -1);
+  for (const auto& h : halo.neighbors()) {
+    for (int k = 0; k < h.receive_count; ++k) owner[h.receive_begin + k] = h.rank;
+  }
+  std::vector<std::vector<std::int64_t>> asked(ranks);  // (ghost's id, owned node's id) pairs
+  std::vector<std::vector<std::int64_t>> bond_of(ranks);
+  for (int i = 0; i < owned; ++i) {
+    for (auto b = offsets(i); b < begin(i); ++b) {
+      const int j = neighbors(b);
+      if (j < owned) continue;
+      asked[owner[j]].insert(asked[owner[j]].end(), {id(j), id(i)});
+      bond_of[owner[j]].push_back(b);
+    }
+  }
+  const auto requests = comm::exchange(asked);
+  std::vector<std::vector<double>> answers(ranks);
+  for (int q = 0; q < ranks; ++q) {
+    for (std::size_t k = 0; k < requests[q].size(); k += 2) {
+      // Owned rows are in ascending global id.
+      const int j = static_cast<int>(
+          std::lower_bound(id.data(), id.data() + owned, static_cast<int>(requests[q][k])) -
+          id.data());
+      double value = 0;
+      for (auto c = offsets(j); c < begin(j); ++c) {
+        if (id(neighbors(c)) != requests[q][k + 1]) continue;
+        value = reference(c, 0);
+        break;
+      }
+      answers[q].push_back(value);
+    }
+  }
+  const auto values = comm::exchange(answers);
+  for (int q = 0; q < ranks; ++q) {
+    for (std::size_t k = 0; k < bond_of[q].size(); ++k) reference(bond_of[q][k], 1) = values[q][k];
+  }
+}
+
 /// The zero-energy-mode control's reference state (layer_fit.hpp): the fit of each node's
 /// reference bonds (fit_reference and reference_fit still zero) becomes its reference_fit,
-/// then each bond's residual and its partner copy's. Set-up only, on the whole model (before
-/// any partition), with pass 1 current.
-void set_fit_reference(const LaminaView& v, int count) {
+/// then each bond's residual and its partner copy's (from the owner where the partner is a
+/// ghost). Set-up only, with pass 1 current.
+void set_fit_reference(const LaminaView& v, int count, const Halo& halo) {
   Kokkos::parallel_for(
       "pdimpact::lamina_quadratic_fit", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.quadratic_fit(i); });
@@ -922,14 +971,16 @@ void set_fit_reference(const LaminaView& v, int count) {
   for (int i = 0; i < count; ++i) {
     for (auto b = offsets(i); b < begin(i); ++b) {
       const int j = neighbors(b);
-      for (auto c = offsets(j); c < begin(j); ++c) {
-        if (neighbors(c) != i) continue;  // copies of one neighbour share its geometry
+      for (auto c = offsets(j); c < begin(j); ++c) {  // none where j is a ghost
+        if (neighbors(c) != i) continue;              // copies of one neighbour share its geometry
         reference(b, 1) = reference(c, 0);
         break;
       }
     }
   }
+  fetch_partner_residuals(m, count, halo, reference);
   Kokkos::deep_copy(m.fit_reference, reference);
+  halo.exchange(m.reference_fit);
 }
 
 }  // namespace
@@ -962,23 +1013,27 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
 }
 
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
-                            int count) {
+                            int count, const Halo& halo) {
   // The kinematics on the reference configuration give the reference layer frames.
   const LaminaView v{model, x, x, volume, VectorField()};
   Kokkos::parallel_for(
       "pdimpact::lamina_kinematics", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.kinematics(i); });
-  if (model.has_hourglass) set_fit_reference(v, count);
+  halo.exchange(model.layer);  // a ghost's frame, for the pairs it ends
+  if (model.has_hourglass) set_fit_reference(v, count, halo);
   const auto reference = model.interply_reference;
   Kokkos::parallel_for(
       "pdimpact::lamina_interply_reference", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
         const LaminaModel& m = v.m;
         for (auto b = m.interply_begin(i); b < m.bonds.offsets(i + 1); ++b) {
           const int j = m.bonds.neighbors(b);
-          if (!v.lower(i, j)) continue;
-          const layer_frame::PairFrame p = v.pair_frame(i, j);
+          // From the lower end; the upper one where the lower is a ghost (one writer a pair).
+          const bool from_i = v.lower(i, j);
+          if (!from_i && j < count) continue;
+          const int lo = from_i ? i : j, hi = from_i ? j : i;
+          const layer_frame::PairFrame p = v.pair_frame(lo, hi);
           double xi[3];
-          for (int d = 0; d < 3; ++d) xi[d] = x(j, d) - x(i, d);
+          for (int d = 0; d < 3; ++d) xi[d] = x(hi, d) - x(lo, d);
           const int pair = v.pair_of(i, b);
           reference(pair, 0) = layer_frame::dot3(p.u, xi);
           reference(pair, 1) = layer_frame::dot3(p.w, xi);

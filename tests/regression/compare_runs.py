@@ -11,10 +11,12 @@ ranks, so the files are compared node by node: mesh.h5 and every snapshot datase
 
 usage: compare_runs.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher, e.g. mpirun -np 2>"]
                        [--velocity "<impactor velocity>"] [--rate-time "<Rate Time>"]
+                       [--end-time "<End Time>"]
   without --mpiexec: 1 thread against 2 threads;
   with it: 1 rank against the launcher's ranks (launcher + pdimpact), 1 thread each;
   --velocity: run a copy of the deck with this Impactor/Velocity;
-  --rate-time: ... with this Rate Time in its material (the rate term's split step).
+  --rate-time: ... with this Rate Time in its material (the rate term's split step);
+  --end-time: run both with this Solver/End Time (--set).
 """
 import csv
 import os
@@ -27,9 +29,9 @@ import h5py
 import numpy as np
 
 
-def run(command, deck, out, threads):
+def run(command, deck, out, threads, extra):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="false")
-    result = subprocess.run(command + ["run", deck, "--output", out], env=env,
+    result = subprocess.run(command + ["run", deck, "--output", out] + extra, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                             timeout=600)
     if result.returncode != 0:
@@ -84,8 +86,9 @@ def main():
         runs = {"1 thread": ([exe], 1), "2 threads": ([exe], 2)}
     (a_name, b_name) = runs
     dirs = {name: os.path.join(work, name.replace(" ", "_")) for name in runs}
+    extra = ["--set", "Solver/End Time=" + options["--end-time"]] if "--end-time" in options else []
     for name, (command, threads) in runs.items():
-        run(command, deck, dirs[name], threads)
+        run(command, deck, dirs[name], threads, extra)
     a, b = dirs[a_name], dirs[b_name]
     files = sorted(os.listdir(a))
     assert files == sorted(os.listdir(b)), f"{a_name} and {b_name} wrote different files"

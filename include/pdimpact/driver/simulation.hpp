@@ -132,8 +132,13 @@ class Simulation {
   std::size_t bond_bytes() const;
 
  private:
-  /// A PMB deck of plain lattices: builds only this rank's part of the nodes and bonds.
+  /// A deck of plain lattices: builds only this rank's part of the nodes and bonds.
   void build_local_part();
+  /// Node set `set`'s local rows, its ghosts included (a bond with an end in the set); the
+  /// deck's Node Sets list `sets` gives its shape.
+  IndexField set_with_ghosts(const input::Section& sets, int set) const;
+  /// How far outside its shape a node still belongs to a node set (round-off) [m].
+  double node_set_tolerance() const { return 1e-6 * grid_spacing_; }
   /// Cuts the model down to this rank's partition (a whole-model set-up) or completes the ghost
   /// properties (a local one); refuses more ranks than the model can use.
   void distribute();

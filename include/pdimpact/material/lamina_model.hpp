@@ -5,6 +5,7 @@
 // micromodulus, and the per-node constants from the calibration of the node's layer (see
 // lamina_calibration.hpp for the model). Layers are described in their own plane coordinates
 // (Nodes::ply), so curved layers (hat stringers) use the flat model locally.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -172,14 +173,24 @@ void disable_failure(LaminaModel& model, const IndexField& nodes, int count);
 /// stored bonds (both copies of each) it broke.
 std::int64_t delaminate(LaminaModel& model, const IndexField& nodes, int count);
 
+/// What building one rank's part of the model needs from the others (the driver supplies it
+/// from parallel/; without it the nodes are the whole model): element-wise maxima over all
+/// ranks, in place, and the owners' values in a per-node field's ghost rows.
+struct PartExchange {
+  std::function<void(std::vector<double>&)> max = [](std::vector<double>&) {};
+  std::function<void(const ScalarField&)> ghosts = [](const ScalarField&) {};
+};
+
 /// Builds the model for the laminate regions (and the bondlines between a hat stringer's
 /// innermost layer and the top layer of a laminate plate right under its flanges). Throws
 /// InputError (naming the region) when a layer cannot be calibrated. The interply pairs'
 /// reference frames are left to solver/lamina_forces.hpp's set_interply_reference, which the
-/// caller runs next.
+/// caller runs next. For a rank's part (nodes.owned < nodes.count, `full` holding the owned
+/// nodes' bonds only, no hat stringer), `exchange` completes what needs other ranks: the
+/// layers' interior family moments, the interply strength range, the ghosts' moments.
 LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
                                const std::vector<Region>& regions,
                                const std::vector<LaminaMaterial>& laminae, double horizon,
-                               const std::string& file);
+                               const std::string& file, const PartExchange& exchange = {});
 
 }  // namespace pdimpact

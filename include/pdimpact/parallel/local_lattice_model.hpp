@@ -27,8 +27,9 @@ struct LocalLatticeModel {
 /// same node count), found from the regions' lattices.
 CellLayout body_cell_layout(const std::vector<Region>& regions, double horizon);
 
-/// Whether a model is built this way: PMB regions on plain lattices only (a laminate's lamina
-/// model and a noodle's or turned lattice's nodes are still built whole on every rank).
+/// Whether a model is built this way: regions on plain lattices only, all PMB or all laminate
+/// (hat stringers, noodles, turned lattices and decks mixing PMB and laminate regions are still
+/// built whole on every rank).
 bool builds_local_part(const std::vector<Region>& regions);
 
 /// Rank `rank`'s part of `ranks` of the body `regions` (all plain lattices) with bonds closer

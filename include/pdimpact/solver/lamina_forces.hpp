@@ -43,9 +43,11 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
 /// Fills model.interply_reference: each interply bond's reference vector in its reference pair
 /// frame, u, w and n' components; and model.fit_reference: each in-layer bond's residual of the
 /// zero-energy-mode control in the reference state (layer_fit.hpp; zero on flat layers), for
-/// both copies (called once by build_lamina_model).
+/// both copies (called once after build_lamina_model). `count`: the owned nodes; for a rank's
+/// part built alone, `halo` brings the ghosts' frames and the partner copies' residuals
+/// (collective).
 void set_interply_reference(LaminaModel& model, const VectorField& x, const ScalarField& volume,
-                            int count);
+                            int count, const Halo& halo = Halo());
 
 /// Strain energy density of each node [J/m^3] (pass 1 must be current: call after forces).
 void compute_lamina_energy_density(const LaminaModel& model, const VectorField& x,
