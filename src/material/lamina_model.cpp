@@ -359,9 +359,9 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
     if (regions[r].laminate >= 0) layers += regions[r].counts[2];
   }
   auto layer_key = [&](int i) { return first_layer[region(i)] + layer(i); };
-  // The owners' values of a per-node quantity in the ghost rows.
+  // The owners' values of a per-node quantity in the ghost rows (on every rank alike: the
+  // exchange pairs each rank with its neighbours).
   auto complete_ghosts = [&](std::vector<double>& values, const char* label) {
-    if (nodes.owned == n) return;
     const ScalarField field = to_device(values, label);
     exchange.ghosts(field);
     const auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), field);
