@@ -246,7 +246,7 @@ void Simulation::print_check(std::ostream& os) const {
      << " B per stored bond)\n"
      << "  set-up memory estimate: " << memory_estimate_.bytes / 1048576.0
      << " MiB per rank, made before allocating (" << memory_estimate_.stored_bonds
-     << " stored bonds in the full neighbour list); limit "
+     << " stored bonds in the largest rank's neighbour list); limit "
      << (memory_limit_ > 0 ? std::to_string(static_cast<long long>(memory_limit_ / 1048576.0)) +
                                  " MiB (Discretization/Memory Limit MiB)"
                            : std::string("unknown"))
