@@ -136,7 +136,17 @@ TEST(LocalLattice, PartitionFromLatticeCountsOwnsEveryNodeOnceAndBalances) {
       }
       ++owned[r];
     }
-    for (int r = 0; r < ranks; ++r) EXPECT_EQ(owned[r], parts.nodes(r)) << ranks << " ranks";
+    for (int r = 0; r < ranks; ++r) {
+      EXPECT_EQ(owned[r], parts.nodes(r)) << ranks << " ranks";
+      // The memory estimate's count of a part's candidates: the nodes its builder generates.
+      std::array<double, 3> lo = parts.lower(r), hi = parts.upper(r);
+      for (int d = 0; d < 3; ++d) {
+        lo[d] -= horizon * (1 + 1e-9);
+        hi[d] += horizon * (1 + 1e-9);
+      }
+      EXPECT_EQ(parts.nodes_near(r, horizon), generate_nodes_in_box(regions, lo, hi).count)
+          << ranks << " ranks, part " << r;
+    }
     // Cuts fall between node planes, so a part is off its share by at most a plane per cut
     // level: here (11 x 7 x 4 + 11 x 7 x 2 = 462 nodes) at most 77 nodes (an x-y plane).
     const auto [least, most] = std::minmax_element(owned.begin(), owned.end());
