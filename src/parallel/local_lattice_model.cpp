@@ -115,11 +115,9 @@ LocalLatticeModel build_local_lattice_model(const std::vector<Region>& regions, 
   p.owned = owned;
   const auto local_id = Kokkos::create_mirror_view_and_copy(HostSpace(), m.nodes.global_id);
   p.local_to_global.assign(local_id.data(), local_id.data() + m.nodes.count);
-  const std::vector<int> owned_ids(p.local_to_global.begin(), p.local_to_global.begin() + owned);
+  const auto first = p.local_to_global.begin(), last = first + owned;
   p.halo = connect_halo(halo_ghosts, owned, ranks, [&](int g) {
-    // Owned rows are in ascending global id.
-    return static_cast<int>(std::lower_bound(owned_ids.begin(), owned_ids.end(), g) -
-                            owned_ids.begin());
+    return static_cast<int>(std::lower_bound(first, last, g) - first);  // ascending global id
   });
   return m;
 }
