@@ -28,6 +28,7 @@ add_executable(pdimpact_unit_tests
   unit/test_rate_term.cpp
   unit/test_probit_fit.cpp
   unit/test_snapshot_schedule.cpp
+  unit/test_progress.cpp
   unit/test_interply_cohesive.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)

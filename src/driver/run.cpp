@@ -113,7 +113,7 @@ RunSummary Simulation::run(std::ostream& log) {
   while (shot_ && step_ > total_steps_ && extend_undecided_shot(nullptr)) {
   }
   timers_.reset();
-  Progress progress(log, total_steps_, output_.progress_interval,
+  Progress progress(log, step_, total_steps_, output_.progress_interval,
                     shot_ && output_.stop_when_decided);
   std::function<std::string()> impactor_speed;  // for the progress lines of a shot
   if (shot_) {

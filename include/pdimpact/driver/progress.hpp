@@ -11,8 +11,15 @@ namespace pdimpact {
 
 class Progress {
  public:
-  Progress(std::ostream& out, long total_steps, double interval_seconds, bool may_end_early = false)
-      : out_(out), total_(total_steps), interval_(interval_seconds), bound_(may_end_early) {}
+  /// `first_step`: where this process starts (a restart's step), so that the ETA comes from
+  /// the rate of the steps it ran.
+  Progress(std::ostream& out, long first_step, long total_steps, double interval_seconds,
+           bool may_end_early = false)
+      : out_(out),
+        first_(first_step),
+        total_(total_steps),
+        interval_(interval_seconds),
+        bound_(may_end_early) {}
   /// Prints when the interval has passed since the last line, or `force`; `state`, called only
   /// then, is appended.
   void update(long step, double time, bool force = false,
@@ -23,6 +30,7 @@ class Progress {
 
  private:
   std::ostream& out_;
+  long first_;
   long total_;
   double interval_;
   double last_ = 0;
