@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -194,12 +195,45 @@ struct ShotSetup {
   }
 };
 
+/// A shot a kill cut off leaves its directory with a checkpoint (Output/Checkpoint Interval)
+/// and no row in the series' tables. On --resume the directory moves aside to
+/// <dir>.interrupted and the shot continues from that checkpoint into <dir>, carrying the
+/// earlier history rows and snapshots (Simulation::restore_checkpoint); where the continued run
+/// was killed too, its own (newer) checkpoint is the one, and the older copy goes. Returns the
+/// checkpoint to continue from, "" where there is none. Collective over the current ranks.
+std::string interrupted_checkpoint(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const std::string aside = dir + ".interrupted";
+  std::string found;
+  if (comm::root()) {
+    std::error_code ec;
+    if (fs::exists(dir + "/checkpoint.h5", ec)) {
+      fs::remove_all(aside, ec);
+      fs::rename(dir, aside, ec);
+      if (ec) throw RunError("cannot move " + dir + " aside to " + aside + ": " + ec.message());
+    }
+    if (fs::exists(aside + "/checkpoint.h5", ec)) found = aside + "/checkpoint.h5";
+  }
+  return comm::broadcast(found, 0);
+}
+
 /// Runs `shot` (its speed and seed set) into `directory`/`shot.directory`, on the ranks of the
-/// current communicator.
-void run_shot(const ShotSetup& setup, Shot& shot, const std::string& directory, std::ostream& log) {
+/// current communicator; with `resume`, a shot a kill cut off goes on from its checkpoint.
+void run_shot(const ShotSetup& setup, Shot& shot, const std::string& directory, std::ostream& log,
+              bool resume) {
+  const std::string dir = directory + "/" + shot.directory;
+  const std::string checkpoint = resume ? interrupted_checkpoint(dir) : "";
   Simulation sim(setup.deck_for(shot));
-  sim.set_output_directory(directory + "/" + shot.directory);
+  sim.set_output_directory(dir);
+  if (!checkpoint.empty()) {
+    sim.restore_checkpoint(checkpoint);
+    log << "   continuing from " << checkpoint << " (step " << sim.step_count() << ")" << std::endl;
+  }
   const RunSummary s = sim.run(log);
+  if (!checkpoint.empty() && comm::root()) {
+    std::error_code ec;
+    std::filesystem::remove_all(dir + ".interrupted", ec);
+  }
   shot.residual_velocity = s.residual_velocity;
   shot.outcome = s.outcome;
   shot.absorbed_energy = s.absorbed_energy;
@@ -457,7 +491,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
     } else {
       log << "== " << shot.directory << ": " << speed << " m/s (" << speed / kFoot << " ft/s)"
           << std::endl;
-      run_shot(setup, shot, directory, log);
+      run_shot(setup, shot, directory, log, resume);
       log << "   " << to_string(shot.outcome) << ", residual velocity " << shot.residual_velocity
           << " m/s" << std::endl;
     }
@@ -552,7 +586,7 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
         }
         out << "== " << s.directory << ": " << s.impact_velocity << " m/s, seed " << s.seed
             << std::endl;
-        run_shot(setup, s, directory, out);
+        run_shot(setup, s, directory, out, resume);
         if (comm::root()) {  // the group's
           output::write_text_atomically(own, shot_table({s}, static_cast<int>(first) + k + 1));
         }

@@ -1,5 +1,6 @@
 // Checkpoint and restart: everything the time loop carries from one step to the next.
 #include <algorithm>
+#include <filesystem>
 #include <vector>
 
 #include "pdimpact/core/error.hpp"
@@ -185,6 +186,8 @@ void Simulation::restore_checkpoint(const std::string& path) {
     throw RunError(path + " is at step " + std::to_string(step_) +
                    ", not before the deck's last (" + std::to_string(total_steps_) + ")");
   }
+  continued_directory_ = std::filesystem::path(path).parent_path().string();
+  if (continued_directory_.empty()) continued_directory_ = ".";
 }
 
 }  // namespace pdimpact

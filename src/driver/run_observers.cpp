@@ -43,7 +43,9 @@ SnapshotObserver::SnapshotObserver(Simulation& sim, const std::string& directory
     : sim_(sim),
       schedule_(sim.output().snapshots, sim.output().snapshot_interval, sim.time_step()),
       fields_(directory, sim.output_mesh(), impactor_body(sim)),
-      damage_("pdimpact::damage", sim.nodes().owned) {}
+      damage_("pdimpact::damage", sim.nodes().owned) {
+  if (!sim.continued_directory().empty()) fields_.carry_over(sim.continued_directory());
+}
 
 void SnapshotObserver::start() {
   schedule_.skip_to(sim_.step_count(), sim_.total_steps());
@@ -90,7 +92,11 @@ void SnapshotObserver::snapshot() {
 
 HistoryObserver::HistoryObserver(Simulation& sim, const std::string& directory, int interval)
     : sim_(sim), interval_(interval) {
-  if (comm::root()) history_.emplace(directory + "/history.csv", sim.history_columns());
+  if (!comm::root()) return;
+  history_.emplace(directory + "/history.csv", sim.history_columns());
+  if (!sim.continued_directory().empty()) {
+    history_->carry_over(sim.continued_directory() + "/history.csv", sim.step_count());
+  }
 }
 
 void HistoryObserver::after_step(const StepEvent& e) {

@@ -1,6 +1,8 @@
 #include "pdimpact/output/field_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "pdimpact/core/error.hpp"
@@ -115,11 +117,50 @@ void FieldWriter::write(long step, double time, const std::vector<FieldData>& fi
     }
     file.close();
   });
+  if (!earlier_.empty()) {
+    if (comm::root()) adopt_earlier(step, entry.fields);
+    earlier_.clear();
+  }
   snapshots_.push_back(entry);
   if (comm::root()) {
     write_xdmf();
     if (body_) write_body_xdmf();
   }
+}
+
+void FieldWriter::adopt_earlier(long step, const std::vector<std::pair<std::string, int>>& fields) {
+  namespace fs = std::filesystem;
+  std::vector<Entry> found;
+  std::error_code ec;
+  for (const auto& file : fs::directory_iterator(earlier_, ec)) {
+    const std::string name = file.path().filename().string();
+    long at = -1;
+    char canonical[64] = "";
+    if (std::sscanf(name.c_str(), "snapshot_%ld", &at) == 1) {
+      std::snprintf(canonical, sizeof canonical, "snapshot_%08ld.h5", at);
+    }
+    if (name != canonical || !(at < step)) continue;
+    Entry e{at, 0.0, name, fields};
+    {
+      H5File h5(file.path().string(), H5File::Mode::Read);
+      bool same = h5.has_attribute("time");
+      for (const auto& f : fields) same &= h5.has_dataset(f.first);
+      if (body_) same &= h5.has_dataset("impactor_points") && h5.has_dataset("impactor_velocity");
+      if (!same) continue;
+      e.time = h5.read_attribute("time");
+    }
+    const fs::path to = fs::path(directory_) / name;
+    fs::remove(to, ec);
+    fs::create_hard_link(file.path(), to, ec);
+    if (ec) fs::copy_file(file.path(), to, ec);
+    if (ec)
+      throw RunError("cannot carry " + file.path().string() + " over into " + directory_ + ": " +
+                     ec.message());
+    found.push_back(e);
+  }
+  std::sort(found.begin(), found.end(),
+            [](const Entry& a, const Entry& b) { return a.step < b.step; });
+  snapshots_.insert(snapshots_.begin(), found.begin(), found.end());
 }
 
 void FieldWriter::write_xdmf() const {

@@ -164,6 +164,10 @@ bool H5File::has_attribute(const std::string& name) const {
   return H5Aexists(id_, name.c_str()) > 0;
 }
 
+bool H5File::has_dataset(const std::string& name) const {
+  return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0;
+}
+
 double H5File::read_attribute(const std::string& name) const {
   const hid_t attr = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
   if (attr < 0) throw RunError(path_ + " has no attribute " + name);

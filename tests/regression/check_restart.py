@@ -84,6 +84,20 @@ def main():
         for col in sums:  # sums over ranks: to 1e-12 when the ranks differ
             a, b = (float(rows[name][s][col]) for name in ("straight", "resumed"))
             assert abs(a - b) <= 1e-12 * abs(a), (s, col, a, b)
+    # The continued run records the whole run: the checkpointed run's rows before the restart
+    # step (then its own from there, as compared above) and its snapshots before it, linked and
+    # indexed in fields.xdmf (a ParaView user opens one index for the whole run).
+    assert list(rows["resumed"]) == list(rows["straight"]), "the continued history's steps"
+    for s in rows["straight"]:
+        if float(s) < 350:
+            assert rows["resumed"][s] == rows["straight"][s], ("carried row", s)
+    def indexed(d):
+        return re.findall(r'snapshot_[0-9]+\.h5(?=:/displacement)', open(os.path.join(d, "fields.xdmf")).read())
+    # (the continued run also writes a snapshot at its first step, the restart step)
+    expected = sorted(set(indexed(straight)) | {"snapshot_00000350.h5"})
+    assert indexed(resumed) == expected, (indexed(resumed), expected)
+    for name in indexed(straight):
+        assert os.path.isfile(os.path.join(resumed, name)), name
     # The same checkpoint under a deck whose physics differs but whose node and bond counts and
     # time step are the same (the impactor 1 % faster): refused, naming the checkpoint.
     speed = re.search(r'name="Velocity" type="string" value="0 0 -([0-9.]+) ([a-z/]+)"', text)
@@ -98,8 +112,9 @@ def main():
         (refused.returncode, refused.stderr[-2000:])
     ranks = " (checkpoint from 2 ranks, restart on 1)" if launcher else ""
     print(f"restart at step 350{ranks}: final fields bitwise equal, {len(common)} history rows equal;"
-          " another deck's physics refused")
-    print("2 passed, 0 failed")
+          f" the earlier rows and {len(indexed(straight))} snapshots carried over; another deck's"
+          " physics refused")
+    print("3 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -13,7 +13,10 @@
   --groups 2 (each ensemble shot on one rank) and must give the same; then, as after a kill
   during the ensemble (shots.csv with the nominal shots only, the last shot unfinished),
   --resume takes the nominal shots from shots.csv and the finished ensemble shots from their
-  own shot.csv without running them, runs the last one, and gives the same table.
+  own shot.csv without running them, runs the last one, and gives the same table;
+- a kill in the middle of a shot after its checkpoint (Output/Checkpoint Interval): --resume
+  continues that shot from its checkpoint, and the series, the shot's history and snapshots are
+  those of a series that never stopped.
 
 usage: check_v50_ensemble.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher>"]
 """
@@ -85,6 +88,58 @@ def same_series(a, b):
     assert va == vb, (va, vb)
 
 
+def resumes_a_shot_cut_off(exe, deck, work, env):
+    """A kill in the middle of the last ensemble shot, after its checkpoint: --resume goes on
+    from that checkpoint (not from t = 0) and the series ends as one that never stopped: the
+    same table, the shot's whole history and every snapshot bitwise, indexed in fields.xdmf."""
+    every = ["--set", "Output/Checkpoint Interval=100"]
+    straight, cut = os.path.join(work, "straight"), os.path.join(work, "cut")
+    series([exe], deck, straight, env, every)
+    shutil.copytree(straight, cut)
+    rows = table(cut)
+    last = os.path.join(cut, rows[-1]["directory"])
+    with h5py.File(os.path.join(last, "checkpoint.h5")) as f:
+        checkpoint = int(f.attrs["step"])
+    # What the kill leaves: the rows to 20 steps past the checkpoint in history.csv.partial,
+    # the last of them cut short, no later snapshot, no shot.csv, summary or v50.txt.
+    with open(os.path.join(last, "history.csv")) as f:
+        lines = f.read().splitlines()
+    kept = [lines[0]] + [r for r in lines[1:] if int(float(r.split(",")[0])) <= checkpoint + 20]
+    with open(os.path.join(last, "history.csv.partial"), "w") as f:
+        f.write("\n".join(kept) + "\n" + lines[len(kept)][:7])
+    os.remove(os.path.join(last, "history.csv"))
+    for name in os.listdir(last):
+        step = re.fullmatch(r"snapshot_(\d+)\.h5", name)
+        if name in ("shot.csv", "summary.txt") or (step and int(step.group(1)) > checkpoint):
+            os.remove(os.path.join(last, name))
+    with open(os.path.join(cut, "shots.csv")) as f:
+        table_lines = f.read().splitlines()
+    nominal = sum(1 for r in rows if int(r["seed"]) == 0)
+    with open(os.path.join(cut, "shots.csv"), "w") as f:
+        f.write("\n".join(table_lines[:1 + nominal]) + "\n")
+    os.remove(os.path.join(cut, "v50.txt"))
+    log = series([exe], deck, cut, env, every + ["--resume"])
+    assert f"continuing from {last}.interrupted/checkpoint.h5 (step {checkpoint})" in log, log
+    assert not os.path.exists(last + ".interrupted"), "the interrupted copy stays"
+    assert without_wall_time(table(cut)) == without_wall_time(rows)
+    assert key_values(os.path.join(cut, "v50.txt")) == key_values(os.path.join(straight, "v50.txt"))
+    done = os.path.join(straight, rows[-1]["directory"])
+    (head, ha), (_, hb) = history(os.path.join(done, "history.csv")), \
+        history(os.path.join(last, "history.csv"))
+    exact = [k for k, c in enumerate(head)
+             if c in ("step", "broken_bonds") or c.startswith("impactor_")]
+    assert ha.shape == hb.shape and np.array_equal(ha[:, exact], hb[:, exact]), "history"
+    index = open(os.path.join(last, "fields.xdmf")).read()
+    snapshots = sorted(f for f in os.listdir(done) if f.startswith("snapshot_"))
+    for name in snapshots:
+        assert f"{name}:/displacement" in index, (name, "not in fields.xdmf")
+        with h5py.File(os.path.join(done, name)) as fa, h5py.File(os.path.join(last, name)) as fb:
+            for key in fa.keys():
+                assert np.array_equal(fa[key][...], fb[key][...]), f"{name}:/{key}"
+    print(f"a shot cut off after its checkpoint (step {checkpoint}) continues from it: the same "
+          f"table, history and {len(snapshots)} snapshots")
+
+
 def main():
     exe, deck, work = sys.argv[1:4]
     options = sys.argv[4:]
@@ -134,7 +189,8 @@ def main():
         series([exe], deck, second, dict(env, OMP_NUM_THREADS="2"))
         same_series(first, second)
         print("a second run reproduces every shot bitwise")
-        print("3 passed, 0 failed")
+        resumes_a_shot_cut_off(exe, deck, work, env)
+        print("4 passed, 0 failed")
         return
     log = series(launcher + [exe], deck, second, env, ["--groups", "2"])
     assert "2 groups of ranks at once" in log, log
@@ -159,7 +215,8 @@ def main():
     assert os.path.exists(os.path.join(second, last, "shot.csv")), "the last shot did not run"
     same_series(first, second)
     print("resumed after a kill: the same table")
-    print("4 passed, 0 failed")
+    resumes_a_shot_cut_off(exe, deck, work, env)
+    print("5 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -70,8 +70,12 @@ class Simulation {
   /// Writes the state a run needs to go on (fields, broken bonds, impactor, time) to `path`.
   void write_checkpoint(const std::string& path) const;
   /// Continues from a checkpoint written by the same deck; the run then goes on from its step
-  /// and gives the same results as one that never stopped.
+  /// and gives the same results as one that never stopped. Its output also carries the
+  /// checkpointed run's history rows and snapshots from before that step (from the
+  /// checkpoint's directory), so that it records the whole run.
   void restore_checkpoint(const std::string& path);
+  /// The directory of the checkpoint this run continues ("" for a fresh run).
+  const std::string& continued_directory() const { return continued_directory_; }
 
   // Stepping, for tests and benchmarks. The constructor leaves the state at t = 0 with forces
   // evaluated.
@@ -227,7 +231,8 @@ class Simulation {
   VectorField u_, v_, y_, f_;
   VectorField y_previous_;  // with a lamina: the positions before this step's drift
   double stable_dt_ = 0;
-  double bond_stable_dt_ = 0;  // without the contact spring
+  double bond_stable_dt_ = 0;        // without the contact spring
+  std::string continued_directory_;  // restore_checkpoint's
   double safety_factor_ = 0.8;
   double dt_ = 0;
   long total_steps_ = 0;

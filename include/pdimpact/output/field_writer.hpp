@@ -55,6 +55,12 @@ class FieldWriter {
   void write(long step, double time, const std::vector<FieldData>& fields,
              const RigidBodyState* body = nullptr);
 
+  /// A continued run (a restart) lists the snapshots of the run it continues, in
+  /// `earlier_directory`, from before its own first one: at the next write, each earlier
+  /// snapshot_<step>.h5 of a lower step that holds the same fields is linked (or copied) into
+  /// this directory and indexed, so that fields.xdmf covers the whole run.
+  void carry_over(std::string earlier_directory) { earlier_ = std::move(earlier_directory); }
+
   const std::string& directory() const { return directory_; }
   int node_count() const { return node_count_; }
 
@@ -65,6 +71,8 @@ class FieldWriter {
     std::string file;
     std::vector<std::pair<std::string, int>> fields;
   };
+  /// Root: the earlier run's snapshots before `step` with `fields` (carry_over).
+  void adopt_earlier(long step, const std::vector<std::pair<std::string, int>>& fields);
   void write_xdmf() const;
   void write_body_xdmf() const;
 
@@ -73,6 +81,7 @@ class FieldWriter {
   std::optional<SurfaceMesh> body_;
   std::int64_t first_row_ = 0, rows_ = 0;  // this rank's block
   std::vector<Entry> snapshots_;
+  std::string earlier_;  // carry_over's directory, until the next write
 };
 
 }  // namespace pdimpact::output

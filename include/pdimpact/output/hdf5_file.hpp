@@ -36,6 +36,7 @@ class H5File {
   /// The number of rows of a dataset.
   hsize_t rows(const std::string& name) const;
   bool has_attribute(const std::string& name) const;
+  bool has_dataset(const std::string& name) const;
   /// Closes the file, reporting a failure (the destructor cannot).
   void close();
 

@@ -11,12 +11,17 @@ class HistoryWriter {
  public:
   HistoryWriter(const std::string& path, const std::vector<std::string>& columns);
   void row(const std::vector<double>& values);
+  /// A continued run's record of the steps before `first_step`: the rows of the run it continues
+  /// (`earlier`: its history.csv, or history.csv.partial where that run was killed) with a step
+  /// below `first_step`, where that file has this writer's columns. Returns the rows copied.
+  std::size_t carry_over(const std::string& earlier, long first_step);
   void finish();
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   std::size_t columns_;
+  std::string header_;
   std::ofstream out_;
 };
 
