@@ -79,6 +79,50 @@ std::vector<Halo::Neighbor> contact_neighbors(const VectorField& position, int o
   return neighbors;
 }
 
+/// The pairs of `all` (built at the current positions with the largest nodes' reach) that can
+/// overlap before the next build: between builds node i moves at most half its skin, s rho h_i / 2
+/// (add_forces' rule), so a pair built farther apart than rho min(h_i, h_j) + s rho (h_i + h_j) / 2
+/// stays apart, and dropping it changes no force. Where spacings differ (a resin noodle's beside
+/// thin plies) the common reach holds many times the pairs that matter.
+BondList reachable_pairs(const BondList& all, const Constants& node, double radius, double skin) {
+  const int rows = static_cast<int>(all.offsets.extent(0)) - 1;
+  const auto offsets = all.offsets;
+  const auto neighbors = all.neighbors;
+  const auto inv_length = all.inv_length;
+  auto reachable = KOKKOS_LAMBDA(int i, std::int64_t b) {
+    const double hi = node(i, kSpacing), hj = node(neighbors(b), kSpacing);
+    const double cutoff = radius * ((hi < hj ? hi : hj) + 0.5 * skin * (hi + hj));
+    return cutoff * inv_length(b) >= 1.0 - 1e-12;  // r <= cutoff, with a margin for rounding
+  };
+  BondList kept;
+  kept.offsets = OffsetField("pdimpact::short_range_offsets", rows + 1);
+  const auto out = kept.offsets;
+  Kokkos::parallel_for(
+      "pdimpact::short_range_count", NodeRange(0, rows), KOKKOS_LAMBDA(int i) {
+        std::int64_t count = 0;
+        for (auto b = offsets(i); b < offsets(i + 1); ++b) count += reachable(i, b) ? 1 : 0;
+        out(i + 1) = count;
+      });
+  Kokkos::parallel_scan(
+      "pdimpact::short_range_offsets", Kokkos::RangePolicy<ExecSpace>(1, rows + 1),
+      KOKKOS_LAMBDA(int i, std::int64_t& sum, bool last) {
+        sum += out(i);
+        if (last) out(i) = sum;
+      });
+  std::int64_t total = 0;
+  Kokkos::deep_copy(total, Kokkos::subview(out, rows));
+  kept.neighbors = IndexField("pdimpact::short_range_partners", total);
+  const auto partners = kept.neighbors;
+  Kokkos::parallel_for(
+      "pdimpact::short_range_keep", NodeRange(0, rows), KOKKOS_LAMBDA(int i) {
+        auto k = out(i);
+        for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+          if (reachable(i, b)) partners(k++) = neighbors(b);
+        }
+      });
+  return kept;
+}
+
 }  // namespace
 
 ShortRangeForces::ShortRangeForces(const ShortRangeSettings& settings, const ScalarField& spacing,
@@ -117,7 +161,8 @@ void ShortRangeForces::rebuild() {
   halo_.exchange(position_);
   built_at_ = VectorField("pdimpact::short_range_built_at", rows);
   Kokkos::deep_copy(built_at_, position_);
-  pairs_ = build_bond_list(built_at_, reach, Binning::Bulk);
+  pairs_ = reachable_pairs(build_bond_list(built_at_, reach, Binning::Bulk), node_,
+                           settings_.radius_factor, settings_.skin_factor);
   // Partners in global id order: the same sums on any number of ranks.
   const auto offsets = pairs_.offsets;
   const auto partners = pairs_.neighbors;
