@@ -227,7 +227,11 @@ RunSummary Simulation::run(std::ostream& log) {
          << "damage_extent_x_m: " << d.damage_extent[0] << "\n"
          << "damage_extent_y_m: " << d.damage_extent[1] << "\n"
          << "delamination_extent_x_m: " << d.delamination_extent[0] << "\n"
-         << "delamination_extent_y_m: " << d.delamination_extent[1] << "\n";
+         << "delamination_extent_y_m: " << d.delamination_extent[1] << "\n"
+         << "fiber_damage_extent_x_m: " << d.fiber_extent[0] << "\n"
+         << "fiber_damage_extent_y_m: " << d.fiber_extent[1] << "\n"
+         << "matrix_damage_extent_x_m: " << d.matrix_extent[0] << "\n"
+         << "matrix_damage_extent_y_m: " << d.matrix_extent[1] << "\n";
   }
   if (short_range_) text << "short_range_rebuilds: " << short_range_->rebuilds() << "\n";
   for (const auto& [phase, seconds] : timers_.seconds()) {  // rank 0's

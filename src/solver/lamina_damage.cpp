@@ -56,18 +56,20 @@ LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const Vect
   const auto family = Kokkos::create_mirror_view_and_copy(HostSpace(), model.family);
   const auto xh = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
   LaminaDamageSummary s;
-  Bounds damaged, delaminated;
+  Bounds damaged, delaminated, fiber, matrix;
   std::set<std::pair<long long, long long>> columns;  // in-plane cells with a broken interply bond
   std::int64_t stored[4] = {0, 0, 0, 0};
   for (int i = 0; i < count; ++i) {
-    bool any = false, delaminated_here = false;
+    bool here[4] = {false, false, false, false};  // a broken bond of each family
     for (auto b = offsets(i); b < offsets(i + 1); ++b) {
       if (!broken(b)) continue;
       ++stored[family(b)];
-      any = true;
-      delaminated_here = delaminated_here || family(b) == kInterplyBond;
+      here[family(b)] = true;
     }
-    if (any) damaged.add(xh(i, 0), xh(i, 1));
+    const bool delaminated_here = here[kInterplyBond];
+    if (here[kFiberBond] || here[kMatrixBond] || delaminated_here) damaged.add(xh(i, 0), xh(i, 1));
+    if (here[kFiberBond]) fiber.add(xh(i, 0), xh(i, 1));
+    if (here[kMatrixBond]) matrix.add(xh(i, 0), xh(i, 1));
     if (delaminated_here) {
       delaminated.add(xh(i, 0), xh(i, 1));
       columns.insert(
@@ -78,7 +80,7 @@ LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const Vect
   s.fiber_bonds = comm::sum(stored[kFiberBond]) / 2;
   s.matrix_bonds = comm::sum(stored[kMatrixBond]) / 2;
   s.interply_bonds = comm::sum(stored[kInterplyBond]) / 2;
-  for (Bounds* b : {&damaged, &delaminated}) {
+  for (Bounds* b : {&damaged, &delaminated, &fiber, &matrix}) {
     for (int a = 0; a < 2; ++a) {
       b->low[a] = comm::min(b->low[a]);
       b->high[a] = comm::max(b->high[a]);
@@ -97,6 +99,8 @@ LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const Vect
   for (int a = 0; a < 2; ++a) {
     s.damage_extent[a] = damaged.extent(a, in_plane_spacing);
     s.delamination_extent[a] = delaminated.extent(a, in_plane_spacing);
+    s.fiber_extent[a] = fiber.extent(a, in_plane_spacing);
+    s.matrix_extent[a] = matrix.extent(a, in_plane_spacing);
   }
   return s;
 }

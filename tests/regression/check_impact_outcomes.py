@@ -57,6 +57,17 @@ def main():
         assert (residual < 0) == (expected == "rebound"), residual
         print(f"{speed} m/s: {s['outcome']}, residual {residual:.2f} m/s, "
               f"residual energy {float(s['residual_energy_fraction']):.3f}")
+        if "fiber_damage_extent_x_m" in s:  # laminates: each kind's extent within all damage's
+            for kind in ("fiber_damage", "matrix_damage", "delamination"):
+                for axis in "xy":
+                    part, whole = (float(s[f"{k}_extent_{axis}_m"]) for k in (kind, "damage"))
+                    assert 0 <= part <= whole, (kind, axis, part, whole)
+            if expected == "perforation":  # a projectile through the plate breaks fibres
+                assert float(s["fiber_damage_extent_x_m"]) > 0, s["fiber_damage_extent_x_m"]
+            print(f"  extents x/y: fibre {float(s['fiber_damage_extent_x_m']) * 1e3:.1f}/"
+                  f"{float(s['fiber_damage_extent_y_m']) * 1e3:.1f} mm, all damage "
+                  f"{float(s['damage_extent_x_m']) * 1e3:.1f}/"
+                  f"{float(s['damage_extent_y_m']) * 1e3:.1f} mm")
         if "--balance" in options:
             with open(os.path.join(out, "history.csv")) as f:
                 rows = list(csv.DictReader(f))

@@ -17,12 +17,14 @@ void compute_lamina_damage(const LaminaModel& model, const FamilyDamage& damage,
 
 /// End-of-run figures: broken bonds by family (each bond counted once), the delaminated area
 /// summed over all interfaces and projected on the x-y plane (a C-scan's view), one dx^2 of
-/// interface per interply bond, and the x and y extents of all damage and of delamination.
+/// interface per interply bond, and the x and y extents of all damage, of fibre breakage, of
+/// matrix cracking and of delamination (a node counts where it has a broken bond of the kind).
 /// `count` owned nodes; the figures are over all ranks (collective).
 struct LaminaDamageSummary {
   std::int64_t fiber_bonds = 0, matrix_bonds = 0, interply_bonds = 0;
   double delaminated_area = 0, projected_delaminated_area = 0;        // [m^2]
   double damage_extent[2] = {0, 0}, delamination_extent[2] = {0, 0};  // x, y [m]
+  double fiber_extent[2] = {0, 0}, matrix_extent[2] = {0, 0};         // x, y [m]
 };
 LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const VectorField& x,
                                             int count, double in_plane_spacing);
