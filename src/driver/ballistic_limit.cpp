@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -223,13 +224,21 @@ void run_shot(const ShotSetup& setup, Shot& shot, const std::string& directory, 
               bool resume) {
   const std::string dir = directory + "/" + shot.directory;
   const std::string checkpoint = resume ? interrupted_checkpoint(dir) : "";
-  Simulation sim(setup.deck_for(shot));
-  sim.set_output_directory(dir);
+  std::optional<Simulation> sim;
+  sim.emplace(setup.deck_for(shot));
+  sim->set_output_directory(dir);
   if (!checkpoint.empty()) {
-    sim.restore_checkpoint(checkpoint);
-    log << "   continuing from " << checkpoint << " (step " << sim.step_count() << ")" << std::endl;
+    try {  // every rank reads the same attributes, so all refuse alike
+      sim->restore_checkpoint(checkpoint);
+      log << "   continuing from " << checkpoint << " (step " << sim->step_count() << ")"
+          << std::endl;
+    } catch (const RunError& e) {  // another shot's (the series' speeds changed), or unreadable
+      log << "warning: " << e.what() << "; " << shot.directory << " runs from t = 0" << std::endl;
+      sim.emplace(setup.deck_for(shot));
+      sim->set_output_directory(dir);
+    }
   }
-  const RunSummary s = sim.run(log);
+  const RunSummary s = sim->run(log);
   if (!checkpoint.empty() && comm::root()) {
     std::error_code ec;
     std::filesystem::remove_all(dir + ".interrupted", ec);

@@ -16,7 +16,8 @@
   own shot.csv without running them, runs the last one, and gives the same table;
 - a kill in the middle of a shot after its checkpoint (Output/Checkpoint Interval): --resume
   continues that shot from its checkpoint, and the series, the shot's history and snapshots are
-  those of a series that never stopped.
+  those of a series that never stopped; another shot's checkpoint in its place is refused with a
+  warning and the shot runs from t = 0.
 
 usage: check_v50_ensemble.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher>"]
 """
@@ -136,8 +137,20 @@ def resumes_a_shot_cut_off(exe, deck, work, env):
         with h5py.File(os.path.join(done, name)) as fa, h5py.File(os.path.join(last, name)) as fb:
             for key in fa.keys():
                 assert np.array_equal(fa[key][...], fb[key][...]), f"{name}:/{key}"
+    # Another shot's checkpoint in its place (the series' speeds changed since): refused with a
+    # warning, and the shot runs from t = 0 to the same end.
+    other = os.path.join(straight, rows[-2]["directory"], "checkpoint.h5")
+    shutil.copy(other, os.path.join(last, "checkpoint.h5"))
+    os.remove(os.path.join(last, "shot.csv"))
+    with open(os.path.join(cut, "shots.csv"), "w") as f:
+        f.write("\n".join(table_lines[:1 + nominal]) + "\n")
+    log = series([exe], deck, cut, env, every + ["--resume"])
+    assert "was written by a deck with other physics" in log and \
+        f"{rows[-1]['directory']} runs from t = 0" in log, log
+    assert without_wall_time(table(cut)) == without_wall_time(rows)
     print(f"a shot cut off after its checkpoint (step {checkpoint}) continues from it: the same "
-          f"table, history and {len(snapshots)} snapshots")
+          f"table, history and {len(snapshots)} snapshots; another shot's checkpoint in its "
+          "place is refused and the shot runs from t = 0")
 
 
 def main():
