@@ -141,13 +141,15 @@ void FieldWriter::adopt_earlier(long step, const std::vector<std::pair<std::stri
     }
     if (name != canonical || !(at < step)) continue;
     Entry e{at, 0.0, name, fields};
-    {
+    try {  // on rank 0 only: a file it cannot read is left out, not fatal
       H5File h5(file.path().string(), H5File::Mode::Read);
       bool same = h5.has_attribute("time");
       for (const auto& f : fields) same &= h5.has_dataset(f.first);
       if (body_) same &= h5.has_dataset("impactor_points") && h5.has_dataset("impactor_velocity");
       if (!same) continue;
       e.time = h5.read_attribute("time");
+    } catch (const RunError&) {
+      continue;
     }
     const fs::path to = fs::path(directory_) / name;
     fs::remove(to, ec);
