@@ -38,7 +38,8 @@ TEST(Progress, FreshRunsEtaScalesWithTheStepsLeft) {
   progress.update(100, 1e-3, true);  // a quarter in ~0.3 s: three times that to go
   double wall = 0, eta = 0;
   wall_and_eta(out.str(), wall, eta);
-  EXPECT_NEAR(eta, 3 * wall, 0.2);
+  // Both printed to 0.1 s: |eta - 3 wall| <= 0.05 + 3 x 0.05.
+  EXPECT_NEAR(eta, 3 * wall, 0.2 + 1e-9);
 }
 
 }  // namespace
