@@ -225,8 +225,11 @@ void run_shot(const ShotSetup& setup, Shot& shot, const std::string& directory, 
   const std::string dir = directory + "/" + shot.directory;
   const std::string checkpoint = resume ? interrupted_checkpoint(dir) : "";
   std::optional<Simulation> sim;
-  sim.emplace(setup.deck_for(shot));
-  sim->set_output_directory(dir);
+  auto fresh = [&] {
+    sim.emplace(setup.deck_for(shot));
+    sim->set_output_directory(dir);
+  };
+  fresh();
   if (!checkpoint.empty()) {
     try {  // every rank reads the same attributes, so all refuse alike
       sim->restore_checkpoint(checkpoint);
@@ -234,8 +237,7 @@ void run_shot(const ShotSetup& setup, Shot& shot, const std::string& directory, 
           << std::endl;
     } catch (const RunError& e) {  // another shot's (the series' speeds changed), or unreadable
       log << "warning: " << e.what() << "; " << shot.directory << " runs from t = 0" << std::endl;
-      sim.emplace(setup.deck_for(shot));
-      sim->set_output_directory(dir);
+      fresh();
     }
   }
   const RunSummary s = sim->run(log);

@@ -15,22 +15,19 @@ HistoryWriter::HistoryWriter(const std::string& path, const std::vector<std::str
   out_ << header_ << '\n';
 }
 
-std::size_t HistoryWriter::carry_over(const std::string& earlier, long first_step) {
+void HistoryWriter::carry_over(const std::string& earlier, long first_step) {
   std::ifstream in(earlier);
   if (!in) in.open(earlier + ".partial");
   std::string line;
-  if (!in || !std::getline(in, line) || line != header_) return 0;
-  std::size_t copied = 0;
+  if (!in || !std::getline(in, line) || line != header_) return;
   while (std::getline(in, line)) {
     // A killed run's last row may be cut short: only whole rows, in step order.
     if (static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1 != columns_) break;
     if (std::stod(line) >= static_cast<double>(first_step)) break;
     out_ << line << '\n';
-    ++copied;
   }
   out_.flush();
   if (!out_) throw RunError("cannot write " + path_ + ".partial");
-  return copied;
 }
 
 void HistoryWriter::row(const std::vector<double>& values) {

@@ -13,8 +13,8 @@ class HistoryWriter {
   void row(const std::vector<double>& values);
   /// A continued run's record of the steps before `first_step`: the rows of the run it continues
   /// (`earlier`: its history.csv, or history.csv.partial where that run was killed) with a step
-  /// below `first_step`, where that file has this writer's columns. Returns the rows copied.
-  std::size_t carry_over(const std::string& earlier, long first_step);
+  /// below `first_step`, where that file has this writer's columns.
+  void carry_over(const std::string& earlier, long first_step);
   void finish();
   const std::string& path() const { return path_; }
 
