@@ -176,7 +176,10 @@ def damage_map(run_dir, out_dir, name, label, u, title):
         np.logical_and.at(clamped, inverse, held)
         delaminated = np.zeros(len(unique), dtype=bool)
         np.logical_or.at(delaminated, inverse, fields["delamination"] > 0)
-        cell = np.min(np.diff(np.unique(unique[:, 0]))) ** 2
+        # A column's area: the lattice spacing squared, the spacing being any column's distance
+        # to its nearest neighbour (also on a lattice turned about z, whose x values interleave).
+        gaps = np.hypot(*(unique[1:] - unique[0]).T)
+        cell = np.min(gaps) ** 2
         outside_clamp = (f", {np.count_nonzero(delaminated & ~clamped) * cell / u.area_m2:.1f}"
                          f" {u.area} outside the clamp")
     fig, axes = plt.subplots(1, len(fields), figsize=(4.6 * len(fields), 4.4), squeeze=False)
