@@ -152,8 +152,8 @@ def history_plot(directory, runs, u, title, name):
 
 def damage_map(run_dir, out_dir, name, label, u, title):
     """Top view of the last snapshot: the largest damage through the thickness at each in-plane
-    position; for laminates one panel per family (fibre, matrix, delamination), with the damage
-    extents from the run's summary in the title."""
+    position; for laminates one panel per family (fibre, matrix, delamination, and a hat
+    stringer's disbond), with the damage extents from the run's summary in the title."""
     snaps = sorted(f for f in os.listdir(run_dir) if f.startswith("snapshot_"))
     if not snaps or not os.path.exists(os.path.join(run_dir, "mesh.h5")):
         return
@@ -162,7 +162,8 @@ def damage_map(run_dir, out_dir, name, label, u, title):
         if "damage" not in f:
             return
         x = m["coordinates"][...]
-        names = [n for n in ("fiber_damage", "matrix_damage", "delamination") if n in f]
+        names = [n for n in ("fiber_damage", "matrix_damage", "delamination", "disbond")
+                 if n in f]
         fields = {n: f[n][...] for n in (names or ["damage"])}
         held = (np.all(f["displacement"][...] == 0, axis=1)
                 if "displacement" in f else np.zeros(len(x), dtype=bool))
@@ -202,6 +203,13 @@ def damage_map(run_dir, out_dir, name, label, u, title):
                         " delaminated (projected) "
                         f"{float(summary['projected_delaminated_area_m2']) / u.area_m2:.1f}"
                         f" {u.area}{outside_clamp}")
+        kinds = [("fiber_damage_extent", "fibre"), ("delamination_extent", "delamination"),
+                 ("disbond_extent", "disbond")]
+        extents = [f"{kind} {float(summary[key + '_x_m']) / u.length_m:.1f}"
+                   f" x {float(summary[key + '_y_m']) / u.length_m:.1f}"
+                   for key, kind in kinds if key + "_x_m" in summary]
+        if extents:
+            heading += f"\nextents (x by y, {u.length}): " + ", ".join(extents)
     save(fig, out_dir, name, f"{title}\n{heading}" if title else heading)
 
 

@@ -117,7 +117,9 @@ input::SchemaPtr output_schema() {
       .text("Fields",
             "Snapshot fields: any of displacement, velocity, force, damage (with laminate regions "
             "damage also writes fiber_damage, matrix_damage and delamination: broken fractions "
-            "by bond family)",
+            "by bond family, delamination counting the interply bonds within laminates; with a "
+            "hat stringer also disbond, the broken fraction of the skin-stringer bondline's "
+            "bonds)",
             "displacement velocity damage")
       .integer("History Interval", "Steps between history rows", "10", at_least(1))
       .integer("Checkpoint Interval",

@@ -243,6 +243,12 @@ RunSummary Simulation::run(std::ostream& log) {
          << "fiber_damage_extent_y_m: " << d.fiber_extent[1] << "\n"
          << "matrix_damage_extent_x_m: " << d.matrix_extent[0] << "\n"
          << "matrix_damage_extent_y_m: " << d.matrix_extent[1] << "\n";
+    if (lamina_->bondline_bonds > 0) {
+      text << "broken_bondline_bonds: " << d.bondline_bonds << "\n"
+           << "disbonded_area_m2: " << d.disbonded_area << "\n"
+           << "disbond_extent_x_m: " << d.disbond_extent[0] << "\n"
+           << "disbond_extent_y_m: " << d.disbond_extent[1] << "\n";
+    }
   }
   if (short_range_) text << "short_range_rebuilds: " << short_range_->rebuilds() << "\n";
   for (const auto& [phase, seconds] : timers_.seconds()) {  // rank 0's

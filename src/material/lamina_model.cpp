@@ -498,6 +498,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   const auto id = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes.global_id);
   std::vector<int> pair(slot[n], -1);
   std::vector<double> toughness;                    // per pair: G_Ic A, G_IIc A
+  std::vector<Flag> across;                         // per pair: bonds two regions
   std::map<std::pair<int, int>, int> pair_of_ends;  // (lower, upper global id) -> pair
   for (int i = 0; i < n; ++i) {
     for (auto b = interply_begin[i]; b < new_offsets[i + 1]; ++b) {
@@ -511,6 +512,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
         const double area = g.spacing[0] * g.spacing[0];
         toughness.push_back(laminae[g.material].mode_I_toughness * area);
         toughness.push_back(laminae[g.material].mode_II_toughness * area);
+        across.push_back(region(i) != region(j));
       }
       pair[slot[i] + b - interply_begin[i]] = it->second;
     }
@@ -530,6 +532,7 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.pair_result = Kokkos::View<double* [11], Kokkos::LayoutRight, MemSpace>(
       "pdimpact::lamina_pair_result", pairs);
   model.pair_broken = FlagField("pdimpact::lamina_pair_broken", pairs);
+  model.pair_bondline = to_device(across, "pdimpact::lamina_pair_bondline");
   model.owned = nodes.owned;
   model.global_id = nodes.global_id;
   return model;

@@ -34,11 +34,16 @@ double LaminaBondModel::max_node_stiffness(const ScalarField& volume, int count)
 }
 
 std::vector<NamedNodeField> LaminaBondModel::family_damage(int count) const {
+  const bool bondline = m_->bondline_bonds > 0;
   const FamilyDamage d{ScalarField("pdimpact::fiber_damage", count),
                        ScalarField("pdimpact::matrix_damage", count),
-                       ScalarField("pdimpact::delamination", count)};
+                       ScalarField("pdimpact::delamination", count),
+                       ScalarField("pdimpact::disbond", bondline ? count : 0)};
   compute_lamina_damage(*m_, d, count);
-  return {{"fiber_damage", d.fiber}, {"matrix_damage", d.matrix}, {"delamination", d.delamination}};
+  std::vector<NamedNodeField> fields = {
+      {"fiber_damage", d.fiber}, {"matrix_damage", d.matrix}, {"delamination", d.delamination}};
+  if (bondline) fields.push_back({"disbond", d.disbond});
+  return fields;
 }
 
 std::vector<BondState> LaminaBondModel::checkpoint_state() const {

@@ -133,7 +133,7 @@ def main():
         if key.startswith(("broken", "outcome", "impact_velocity", "residual_velocity",
                            "impactor_velocity", "impactor_position", "steps", "max_damage",
                            "delaminated", "projected", "damage_extent", "delamination_extent",
-                           "fiber_damage_extent", "matrix_damage_extent")):
+                           "fiber_damage_extent", "matrix_damage_extent", "disbond")):
             assert s1[key] == s2[key], f"summary {key}: {s1[key]} ({a_name}) vs {s2[key]}"
     outcome = f"; {s1['outcome']}, residual {s1['residual_velocity_m_s']} m/s" \
         if "outcome" in s1 else ""

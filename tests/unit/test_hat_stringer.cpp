@@ -12,6 +12,9 @@
 //    stretch.
 // 5. Forces are the exact energy gradient (central differences, 1e-6 of the node's largest
 //    force) at a node on a corner, on a web and on the bondline, under a 3-D deformation.
+// 6. Damage figures keep the bondline apart: with every bond between skin and stringer broken
+//    and the skin's first interface opened under the crown only, the disbond spans the panel's
+//    length and the hat's width, the delamination only the opened strip.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +25,7 @@
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/geometry/hat_noodle.hpp"
 #include "pdimpact/geometry/hat_profile.hpp"
+#include "pdimpact/solver/lamina_damage.hpp"
 #include "pdimpact/solver/lamina_forces.hpp"
 
 namespace pdimpact {
@@ -212,6 +216,72 @@ TEST(HatStringer, ForcesAreTheEnergyGradient) {
   for (int node : {bondline, corner, web}) {
     test::expect_force_is_energy_gradient(lam, m.sim.nodes(), y, f, node);
   }
+}
+
+TEST(HatStringer, DamageFiguresKeepTheBondlineApartFromDelamination) {
+  Model m;
+  const LaminaModel& lam = *m.sim.lamina();
+  const int n = m.sim.nodes().count;
+  const double dx = 0.141 * kInch;
+  auto region = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().region);
+  auto layer = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().layer);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.sim.nodes().x);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.offsets);
+  auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.neighbors);
+  auto broken = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.broken);
+  // Region 0 is the skin, 1 the stringer. Break every bond between them (the bondline), and
+  // the skin's interface between layers 0 and 1 under the crown (|y| < 0.3 in).
+  std::int64_t strip = 0;  // skin interface bonds broken, each counted once
+  for (int i = 0; i < n; ++i) {
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) {
+      const int j = neighbors(b);
+      const bool across = region(i) != region(j);
+      const bool under_crown = region(i) == 0 && region(j) == 0 && layer(i) + layer(j) == 1 &&
+                               std::fabs(hx(i, 1)) < 0.3 * kInch;
+      broken(b) = across || under_crown;
+      strip += under_crown && layer(i) == 0;
+    }
+  }
+  Kokkos::deep_copy(lam.bonds.broken, broken);
+  ASSERT_GT(strip, 0);
+  const LaminaDamageSummary s = summarize_lamina_damage(lam, m.sim.nodes().x, n, dx);
+  EXPECT_EQ(s.bondline_bonds, lam.bondline_bonds);
+  EXPECT_EQ(s.interply_bonds, strip);
+  EXPECT_EQ(s.fiber_bonds + s.matrix_bonds, 0);
+  EXPECT_NEAR(s.disbonded_area, static_cast<double>(lam.bondline_bonds) * dx * dx, 1e-15);
+  EXPECT_NEAR(s.projected_delaminated_area, static_cast<double>(strip) * dx * dx, 1e-15);
+  // Along x the panel's 10 nodes (1.41 in); across, the flanges' outer edges are the hat's
+  // width apart (2.8 in), to within a node's cell.
+  EXPECT_NEAR(s.disbond_extent[0], 1.41 * kInch, 1e-12);
+  EXPECT_NEAR(s.disbond_extent[1], 2.8 * kInch, dx);
+  EXPECT_NEAR(s.delamination_extent[0], 1.41 * kInch, 1e-12);
+  EXPECT_LE(s.delamination_extent[1], 0.6 * kInch + dx);
+  EXPECT_NEAR(s.damage_extent[1], s.disbond_extent[1], 1e-12);
+  std::printf(
+      "bondline %lld bonds broken, disbond %.3f x %.3f in; delamination %lld bonds, "
+      "%.3f x %.3f in\n",
+      static_cast<long long>(s.bondline_bonds), s.disbond_extent[0] / kInch,
+      s.disbond_extent[1] / kInch, static_cast<long long>(s.interply_bonds),
+      s.delamination_extent[0] / kInch, s.delamination_extent[1] / kInch);
+
+  // Per node: where a node has a bondline bond its disbond is 1; the flange's own interfaces
+  // are intact, so no stringer node is delaminated.
+  const FamilyDamage d{ScalarField("fiber", n), ScalarField("matrix", n),
+                       ScalarField("delamination", n), ScalarField("disbond", n)};
+  compute_lamina_damage(lam, d, n);
+  auto disbond = Kokkos::create_mirror_view_and_copy(HostSpace(), d.disbond);
+  auto delamination = Kokkos::create_mirror_view_and_copy(HostSpace(), d.delamination);
+  int flange_nodes = 0;  // one bondline bond each
+  for (int i = 0; i < n; ++i) {
+    bool across = false;
+    for (auto b = offsets(i); b < offsets(i + 1); ++b) across |= region(neighbors(b)) != region(i);
+    EXPECT_EQ(disbond(i), across ? 1.0 : 0.0) << "node " << i;
+    if (region(i) == 1) {
+      flange_nodes += across;
+      EXPECT_EQ(delamination(i), 0.0) << "node " << i;
+    }
+  }
+  EXPECT_EQ(flange_nodes, lam.bondline_bonds);
 }
 
 }  // namespace

@@ -79,6 +79,7 @@ struct LaminaModel {
   PlaneField interply_toughness;
   Kokkos::View<double* [11], Kokkos::LayoutRight, MemSpace> pair_result;
   FlagField pair_broken;
+  FlagField pair_bondline;  // per pair: 1 where it bonds two regions (a skin-stringer bondline)
   // The interply pairs' effective strengths (after the cohesive law's limits), for `check` [Pa].
   double normal_strength_min = 0, normal_strength_max = 0;
   double shear_strength_min = 0, shear_strength_max = 0;
@@ -158,6 +159,7 @@ void for_each_array(Model& m, F&& f) {
   f("interply_toughness", m.interply_toughness, R::Pair, A::Constant);
   f("pair_result", m.pair_result, R::Pair, A::Scratch);
   f("pair_broken", m.pair_broken, R::Pair, A::Scratch);
+  f("pair_bondline", m.pair_bondline, R::Pair, A::Constant);
 }
 
 /// Per-node density, a stiffness scale (the matrix micromodulus, for short-range forces) and no

@@ -20,7 +20,8 @@ class LaminaBondModel final : public BondModel {
   void node_stiffness(const ScalarField& volume, const ScalarField& stiffness,
                       int count) const override;
   double max_node_stiffness(const ScalarField& volume, int count) const override;
-  /// Fibre, matrix and interply (delamination) damage (solver/lamina_damage.hpp).
+  /// Fibre, matrix and interply (delamination) damage, and with a skin-stringer bondline its
+  /// disbond (solver/lamina_damage.hpp).
   std::vector<NamedNodeField> family_damage(int count) const override;
   /// The arrays for_each_array marks as state, per bond.
   std::vector<BondState> checkpoint_state() const override;
