@@ -172,17 +172,23 @@ def damage_map(run_dir, out_dir, name, label, u, title):
     inverse = inverse.ravel()
     outside_clamp = ""
     if "delamination" in fields and held.any():
+        # Columns as the summary's projected area counts them: cells of the lattice spacing
+        # centred on the lattice of the lowest node in x and in y (a stringer's nodes off the
+        # skin's lattice fall into the skin's cells). The spacing is any position's distance
+        # to its nearest neighbour (also on a lattice turned about z, whose x values
+        # interleave).
+        spacing = np.min(np.hypot(*(unique[1:] - unique[0]).T))
+        origin = np.min(x[:, :2], axis=0) - 0.5 * spacing
+        cells = np.floor((x[:, :2] - origin) / spacing)
+        _, column = np.unique(cells, axis=0, return_inverse=True)
+        column = column.ravel()
         # Columns whose nodes are all held (a clamp: displacement exactly 0) are left out.
-        clamped = np.ones(len(unique), dtype=bool)
-        np.logical_and.at(clamped, inverse, held)
-        delaminated = np.zeros(len(unique), dtype=bool)
-        np.logical_or.at(delaminated, inverse, fields["delamination"] > 0)
-        # A column's area: the lattice spacing squared, the spacing being any column's distance
-        # to its nearest neighbour (also on a lattice turned about z, whose x values interleave).
-        gaps = np.hypot(*(unique[1:] - unique[0]).T)
-        cell = np.min(gaps) ** 2
-        outside_clamp = (f", {np.count_nonzero(delaminated & ~clamped) * cell / u.area_m2:.1f}"
-                         f" {u.area} outside the clamp")
+        clamped = np.ones(column.max() + 1, dtype=bool)
+        np.logical_and.at(clamped, column, held)
+        delaminated = np.zeros(column.max() + 1, dtype=bool)
+        np.logical_or.at(delaminated, column, fields["delamination"] > 0)
+        area = np.count_nonzero(delaminated & ~clamped) * spacing ** 2
+        outside_clamp = f", {area / u.area_m2:.1f} {u.area} outside the clamp"
     fig, axes = plt.subplots(1, len(fields), figsize=(4.6 * len(fields), 4.4), squeeze=False)
     for ax, (field, d) in zip(axes[0], fields.items()):
         top = np.zeros(len(unique))

@@ -88,7 +88,16 @@ LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const Vect
   const auto xh = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
   LaminaDamageSummary s;
   Bounds damaged, delaminated, fiber, matrix, disbonded;
-  std::set<std::pair<long long, long long>> columns;  // in-plane cells with a broken interply bond
+  // In-plane cells with a broken interply bond. The cells are centred on the lattice of the node
+  // lowest in x and in y (the plate's, on a stringer panel), so that no node of that lattice
+  // sits on a cell's edge, where round-off would choose its cell.
+  std::set<std::pair<long long, long long>> columns;
+  double origin[2] = {std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < count; ++i) {
+    for (int a = 0; a < 2; ++a) origin[a] = std::min(origin[a], xh(i, a));
+  }
+  for (int a = 0; a < 2; ++a) origin[a] = comm::min(origin[a]) - 0.5 * in_plane_spacing;
   std::int64_t stored[4] = {0, 0, 0, 0};
   for (int i = 0; i < count; ++i) {
     bool here[4] = {false, false, false, false};  // a broken bond of each kind
@@ -107,7 +116,8 @@ LaminaDamageSummary summarize_lamina_damage(const LaminaModel& model, const Vect
     if (delaminated_here) {
       delaminated.add(xh(i, 0), xh(i, 1));
       columns.insert(
-          {std::llround(xh(i, 0) / in_plane_spacing), std::llround(xh(i, 1) / in_plane_spacing)});
+          {static_cast<long long>(std::floor((xh(i, 0) - origin[0]) / in_plane_spacing)),
+           static_cast<long long>(std::floor((xh(i, 1) - origin[1]) / in_plane_spacing))});
     }
   }
   // Over all ranks: bond copies summed, bounds combined, columns merged.

@@ -14,7 +14,9 @@
 //    force) at a node on a corner, on a web and on the bondline, under a 3-D deformation.
 // 6. Damage figures keep the bondline apart: with every bond between skin and stringer broken
 //    and the skin's first interface opened under the crown only, the disbond spans the panel's
-//    length and the hat's width, the delamination only the opened strip.
+//    length and the hat's width, the delamination only the opened strip; the crown's opened
+//    interfaces over that strip add bonds but no projected area (their nodes, off the skin's
+//    lattice, fall into the strip's cells).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -229,24 +231,33 @@ TEST(HatStringer, DamageFiguresKeepTheBondlineApartFromDelamination) {
   auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.offsets);
   auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.neighbors);
   auto broken = Kokkos::create_mirror_view_and_copy(HostSpace(), lam.bonds.broken);
-  // Region 0 is the skin, 1 the stringer. Break every bond between them (the bondline), and
-  // the skin's interface between layers 0 and 1 under the crown (|y| < 0.3 in).
-  std::int64_t strip = 0;  // skin interface bonds broken, each counted once
+  // Region 0 is the skin, 1 the stringer. Break every bond between them (the bondline), the
+  // skin's interface between layers 0 and 1 under the crown (|y| < 0.3 in), and the crown's
+  // interfaces over the middle of that strip (|y| < 0.2 in: its nodes, off the skin's lattice,
+  // project into the strip's cells).
+  std::int64_t strip = 0, crown = 0;  // interface bonds broken, each counted once
   for (int i = 0; i < n; ++i) {
     for (auto b = offsets(i); b < offsets(i + 1); ++b) {
       const int j = neighbors(b);
       const bool across = region(i) != region(j);
       const bool under_crown = region(i) == 0 && region(j) == 0 && layer(i) + layer(j) == 1 &&
                                std::fabs(hx(i, 1)) < 0.3 * kInch;
-      broken(b) = across || under_crown;
+      const bool in_crown = region(i) == 1 && region(j) == 1 && layer(j) == layer(i) + 1 &&
+                            std::fabs(hx(i, 1)) < 0.2 * kInch && std::fabs(hx(j, 1)) < 0.2 * kInch;
+      const bool in_crown_mirror = region(i) == 1 && region(j) == 1 && layer(i) == layer(j) + 1 &&
+                                   std::fabs(hx(i, 1)) < 0.2 * kInch &&
+                                   std::fabs(hx(j, 1)) < 0.2 * kInch;
+      broken(b) = across || under_crown || in_crown || in_crown_mirror;
       strip += under_crown && layer(i) == 0;
+      crown += in_crown;
     }
   }
   Kokkos::deep_copy(lam.bonds.broken, broken);
   ASSERT_GT(strip, 0);
+  ASSERT_GT(crown, 0);
   const LaminaDamageSummary s = summarize_lamina_damage(lam, m.sim.nodes().x, n, dx);
   EXPECT_EQ(s.bondline_bonds, lam.bondline_bonds);
-  EXPECT_EQ(s.interply_bonds, strip);
+  EXPECT_EQ(s.interply_bonds, strip + crown);
   EXPECT_EQ(s.fiber_bonds + s.matrix_bonds, 0);
   EXPECT_NEAR(s.disbonded_area, static_cast<double>(lam.bondline_bonds) * dx * dx, 1e-15);
   EXPECT_NEAR(s.projected_delaminated_area, static_cast<double>(strip) * dx * dx, 1e-15);
@@ -265,7 +276,7 @@ TEST(HatStringer, DamageFiguresKeepTheBondlineApartFromDelamination) {
       s.delamination_extent[0] / kInch, s.delamination_extent[1] / kInch);
 
   // Per node: where a node has a bondline bond its disbond is 1; the flange's own interfaces
-  // are intact, so no stringer node is delaminated.
+  // are intact, so no flange node is delaminated.
   const FamilyDamage d{ScalarField("fiber", n), ScalarField("matrix", n),
                        ScalarField("delamination", n), ScalarField("disbond", n)};
   compute_lamina_damage(lam, d, n);
@@ -276,9 +287,11 @@ TEST(HatStringer, DamageFiguresKeepTheBondlineApartFromDelamination) {
     bool across = false;
     for (auto b = offsets(i); b < offsets(i + 1); ++b) across |= region(neighbors(b)) != region(i);
     EXPECT_EQ(disbond(i), across ? 1.0 : 0.0) << "node " << i;
-    if (region(i) == 1) {
-      flange_nodes += across;
-      EXPECT_EQ(delamination(i), 0.0) << "node " << i;
+    if (across) {
+      flange_nodes += region(i) == 1;
+      if (region(i) == 1) {
+        EXPECT_EQ(delamination(i), 0.0) << "node " << i;
+      }
     }
   }
   EXPECT_EQ(flange_nodes, lam.bondline_bonds);
