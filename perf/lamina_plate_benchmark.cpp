@@ -3,8 +3,9 @@
 // (dilatation and layer frames, then forces) with failure checks, and in the same process and
 // thread count the PMB cube kernel for the cost-per-bond ratio.
 //
-// usage: pdimpact_bench_lamina_plate [nodes per side in plane] [steps]   (default 180: 259,200
-//        nodes; threads: OMP_NUM_THREADS)
+// usage: pdimpact_bench_lamina_plate [nodes per side in plane] [steps] [horizon / dx] [smearing]
+//        (defaults 180: 259,200 nodes, 100 steps, 2.015, "By Angle"; the shipped paper decks
+//        since 2026-12-24: 3.015 Homogeneous; threads: OMP_NUM_THREADS)
 #include <Kokkos_Core.hpp>
 #include <Teuchos_GlobalMPISession.hpp>
 #include <cstdio>
@@ -18,11 +19,13 @@ namespace {
 using bench::list;
 using bench::param;
 
-std::string plate_deck(int side, long steps) {
+std::string plate_deck(int side, long steps, const std::string& horizon,
+                       const std::string& smearing) {
   const std::string length = std::to_string(0.141 * side) + " in";
   return list(
       "pdimpact",
-      list("Discretization", param("Grid Spacing", "0.141 in") + param("Horizon", "2.015 dx")) +
+      list("Discretization",
+           param("Grid Spacing", "0.141 in") + param("Horizon", horizon + " dx")) +
           list(
               "Materials",
               list("IM7_8552", param("Model", "Lamina") + param("Density", "98.6 lb/ft^3") +
@@ -35,9 +38,10 @@ std::string plate_deck(int side, long steps) {
                                    param("Matrix Shear Failure Strain", "0.01944", "double") +
                                    param("Mode I Toughness", "1.14 in-lbf/in^2") +
                                    param("Mode II Toughness", "3.52 in-lbf/in^2"))) +
-          list("Laminates",
-               list("skin", param("Material", "IM7_8552") + param("Layup", "[45/0/-45/90]3s") +
-                                param("Ply Thickness", "0.0072 in"))) +
+          list(
+              "Laminates",
+              list("skin", param("Material", "IM7_8552") + param("Layup", "[45/0/-45/90]3s") +
+                               param("Ply Thickness", "0.0072 in") + param("Smearing", smearing))) +
           list("Regions", list("plate", param("Shape", "Laminate") + param("Laminate", "skin") +
                                             param("Length", length) + param("Width", length))) +
           bench::expansion_run(steps));
@@ -49,12 +53,16 @@ int main(int argc, char* argv[]) {
   Teuchos::GlobalMPISession mpi(&argc, &argv, nullptr);
   const int side = argc > 1 ? std::atoi(argv[1]) : 180;
   const long steps = argc > 2 ? std::atol(argv[2]) : 100;
+  const std::string horizon = argc > 3 ? argv[3] : "2.015";
+  const std::string smearing = argc > 4 ? argv[4] : "By Angle";
   Kokkos::ScopeGuard kokkos(argc, argv);
   bench::quiet_other_ranks();
   const int threads = pdimpact::ExecSpace().concurrency();
-  std::printf("Lamina plate %d x %d x 8 layers, %d threads, %ld steps\n", side, side, threads,
-              steps);
-  const bench::Timing lamina = bench::time_steps(plate_deck(side, steps), steps, true);
+  std::printf(
+      "Lamina plate %d x %d x 8 layers, horizon %s dx, smearing %s, %d threads, %ld steps\n", side,
+      side, horizon.c_str(), smearing.c_str(), threads, steps);
+  const bench::Timing lamina =
+      bench::time_steps(plate_deck(side, steps, horizon, smearing), steps, true);
   std::printf("  stored bonds per node %.2f\n", lamina.stored_bonds / lamina.nodes);
   std::printf("PMB cube 40^3 (reference, same process and threads), 30 steps\n");
   const bench::Timing pmb = bench::time_steps(bench::pmb_cube_deck(40, 30), 30, false);
