@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Runs or continues one of the paper panels' V50 series, as documented in its results directory.
+#   usage: scripts/paper_series.sh stringer_h3|stringer_ply_by_ply [RUN_DIR]
+# RUN_DIR (default ../runs/<series> beside the checkout) holds the running series: checkpoints,
+# snapshots. A fresh RUN_DIR is first seeded from docs/results/<series>_shots with the shots
+# already committed (scripts/series_results.py), so a series goes on where the last session's
+# finished shots end, and a shot a kill cut off goes on from its checkpoint while RUN_DIR lives.
+# Commit finished shots with: scripts/series_results.py collect RUN_DIR docs/results/<series>_shots
+# Environment: THREADS (OpenMP threads, default 2), PDIMPACT (binary, default build/src/pdimpact).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+series=${1:?usage: $0 stringer_h3|stringer_ply_by_ply [RUN_DIR]}
+case $series in
+  stringer_h3)
+    deck=xml/impact/stringer_panel_paper.xml
+    settings=("Ballistic Limit/Velocities=460 425 415 ft/s" "Ballistic Limit/Tolerance=10 ft/s"
+              "Ballistic Limit/Ensemble Shots=8" "Ballistic Limit/Ensemble Spread=20 ft/s"
+              "Ballistic Limit/Impact Point Scatter=0.1 in" "Ballistic Limit/Obliquity Scatter=2 deg"
+              "Output/Checkpoint Interval=2000") ;;
+  stringer_ply_by_ply)
+    # 440 ft/s first: a perforation there screens V50 by its absorbed energy and, with one
+    # rebound at 420 ft/s, closes the 20 ft/s bracket issue 13 allows for this panel.
+    deck=xml/impact/stringer_panel_ply_by_ply.xml
+    settings=("Ballistic Limit/Velocities=440 ft/s" "Ballistic Limit/Tolerance=20 ft/s"
+              "Output/Checkpoint Interval=1000") ;;
+  *) echo "error: unknown series '$series' (expected stringer_h3 or stringer_ply_by_ply)" >&2; exit 2 ;;
+esac
+run=${2:-$root/../runs/$series}
+results=$root/docs/results/${series}_shots
+if [ ! -f "$run/shots.csv" ] && [ -f "$results/shots.csv" ]; then
+  /usr/bin/python3 "$root/scripts/series_results.py" seed "$results" "$run"
+fi
+mkdir -p "$run"
+set_args=()
+for s in "${settings[@]}"; do set_args+=(--set "$s"); done
+export OMP_NUM_THREADS=${THREADS:-2} OMP_PROC_BIND=spread OMP_PLACES=threads
+exec nice "${PDIMPACT:-$root/build/src/pdimpact}" v50 "$root/$deck" --output "$run" --resume \
+  "${set_args[@]}"

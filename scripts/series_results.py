@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Moves a `pdimpact v50` series between its run directory and its committed results.
+
+A paper series runs for hours and outlives a session, but a session's machine keeps nothing:
+the run directory (checkpoints, snapshots: gigabytes) is lost, the results directory in
+docs/results/ (the series' tables and each finished shot's small files) is committed.
+
+  seed RESULTS RUN     make RUN a directory `pdimpact v50 --resume` continues: the series'
+                       shots.csv and series.txt and each finished shot's files under the
+                       directory name shots.csv gives it (results name it shot_NN_<speed>ft_s).
+                       Refuses a RUN that already holds a series.
+  collect RUN RESULTS  copy back what RUN has finished: shots.csv, series.txt, v50.txt and
+                       each finished shot's shot.csv and summary.txt as shot_NN_<speed>ft_s.
+
+usage: series_results.py seed RESULTS RUN | collect RUN RESULTS
+"""
+import csv
+import os
+import shutil
+import sys
+
+SERIES_FILES = ("shots.csv", "series.txt", "v50.txt")
+SHOT_FILES = ("shot.csv", "summary.txt")
+
+
+def finished_shots(directory):
+    """The rows of DIRECTORY/shots.csv (the series' finished shots), or an error naming it."""
+    path = os.path.join(directory, "shots.csv")
+    if not os.path.isfile(path):
+        sys.exit(f"error: {path} is missing: {directory} holds no series")
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def results_name(shot):
+    """The results directory's name of a shot: its number and nominal speed in ft/s."""
+    return f"shot_{int(shot['shot']):02d}_{float(shot['impact_velocity_ft_s']):.1f}ft_s"
+
+
+def copy_present(names, source, target):
+    os.makedirs(target, exist_ok=True)
+    for name in names:
+        path = os.path.join(source, name)
+        if os.path.isfile(path):
+            shutil.copy2(path, os.path.join(target, name))
+
+
+def seed(results, run):
+    shots = finished_shots(results)
+    if os.path.exists(os.path.join(run, "shots.csv")):
+        sys.exit(f"error: {run} already holds a series (shots.csv); resume it as it is")
+    for shot in shots:
+        source = os.path.join(results, results_name(shot))
+        if not os.path.isdir(source):
+            sys.exit(f"error: {source} is missing: shot {shot['shot']} of {results}/shots.csv")
+        copy_present(SHOT_FILES, source, os.path.join(run, shot["directory"]))
+    copy_present(SERIES_FILES, results, run)
+    print(f"{run}: {len(shots)} finished shots from {results}")
+
+
+def collect(run, results):
+    shots = finished_shots(run)
+    for shot in shots:
+        copy_present(SHOT_FILES, os.path.join(run, shot["directory"]),
+                     os.path.join(results, results_name(shot)))
+    copy_present(SERIES_FILES, run, results)
+    print(f"{results}: {len(shots)} finished shots from {run}")
+
+
+def main():
+    if len(sys.argv) != 4 or sys.argv[1] not in ("seed", "collect"):
+        sys.exit(__doc__)
+    (seed if sys.argv[1] == "seed" else collect)(sys.argv[2], sys.argv[3])
+
+
+if __name__ == "__main__":
+    main()
