@@ -71,6 +71,10 @@ set_tests_properties(cli_paraview_reads_output cli_paraview_reads_impact_output
 add_test(NAME build_directory_guard
   COMMAND ${regression}/check_build_guard.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/build_guard)
+# Seeding a run directory from a committed series and collecting it back (scripts/).
+add_test(NAME series_results_round_trip
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_series_results.py ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/series_results_check)
 add_test(NAME cli_bond_filter_precrack
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_precrack.py $<TARGET_FILE:pdimpact>
           ${regression}/decks/precracked_plate.xml ${CMAKE_CURRENT_BINARY_DIR}/precrack_check)
