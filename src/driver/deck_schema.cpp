@@ -85,6 +85,15 @@ input::SchemaPtr solver_schema() {
                "final one. For V50 series on compliant panels, whose spring-back takes "
                "milliseconds",
                false)
+      .boolean("Perforation When Path Clear",
+               "With an impactor and Friction 0: call the shot a perforation as soon as the "
+               "impactor, moving forward, has its widest section past the target's far face and "
+               "no target node ahead of that section within its radius (both with one grid "
+               "spacing to spare) but fragments flying away faster: a frictionless surface "
+               "behind its widest section cannot brake it, so its speed along the axis is the "
+               "residual. false: only once its rear has passed the far face (the slower rule, "
+               "which also follows the impactor past the petals)",
+               true)
       .quantity("Maximum Extension", units::kTime,
                 "With an impactor: a shot still undecided at End Time (moving through the "
                 "target, or free of it but not yet past its far face) runs on in steps of End "

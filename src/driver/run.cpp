@@ -17,6 +17,17 @@
 #include "pdimpact/solver/lamina_damage.hpp"
 
 namespace pdimpact {
+namespace {
+
+/// How a perforation was decided, for the log.
+std::string perforation_rule_words(Outcome outcome, PerforationRule rule) {
+  if (outcome != Outcome::Perforation) return "";
+  return rule == PerforationRule::PathClear
+             ? " (its path is clear: nothing ahead of its widest section can brake it)"
+             : " (its rear has passed the far face)";
+}
+
+}  // namespace
 
 std::string Simulation::shot_state() const {
   std::ostringstream os;
@@ -28,6 +39,17 @@ std::string Simulation::shot_state() const {
      << ", its rear " << units::format(shot_->distance_to_exit(*impactor_), units::kLength)
      << " before the exit plane";
   return os.str();
+}
+
+bool Simulation::impactor_path_clear() const {
+  const ShotTracker::PathRegion region = shot_->path_region(*impactor_);
+  const int n = nodes_.owned;
+  PathBlockers b = count_path_blockers(region, y_, v_, ScalarField(), n);
+  if (b.slower > 0 || b.faster == 0) return b.slower == 0;
+  ScalarField damage("pdimpact::damage", n);  // nodes ahead fly faster: fragments?
+  compute_damage(damage);
+  b = count_path_blockers(region, y_, v_, damage, n);
+  return b.slower == 0 && b.faster == 0;
 }
 
 bool Simulation::extend_undecided_shot(std::ostream* log) {
@@ -133,20 +155,22 @@ RunSummary Simulation::run(std::ostream& log) {
   SnapshotObserver snapshots(*this, dir);
   RunObserver* const observers[] = {&history, &checkpoints, &snapshots};
   Outcome outcome = Outcome::Undecided;
+  PerforationRule rule = PerforationRule::None;
   bool extended = total_steps_ > end_steps_ && shot_;
   for (RunObserver* o : observers) o->start();
   while (step_ < total_steps_) {
     step();
     if (shot_) {
       shot_->update(*impactor_);
-      outcome = shot_->decide(*impactor_, step_ == total_steps_);
+      const bool clear = shot_->may_clear(*impactor_) && impactor_path_clear();
+      outcome = shot_->decide(*impactor_, step_ == total_steps_, clear, &rule);
       if (outcome == Outcome::Undecided && step_ == total_steps_ && extend_undecided_shot(&log)) {
         extended = true;
         progress.set_total(total_steps_);
       }
       if (outcome != Outcome::Undecided && output_.stop_when_decided) {
         log << "shot decided at t = " << units::format(time_, units::kTime) << ": "
-            << to_string(outcome) << std::endl;
+            << to_string(outcome) << perforation_rule_words(outcome, rule) << std::endl;
         total_steps_ = step_;  // the remaining output treats this step as the last
         progress.set_total(total_steps_);
       }
@@ -177,6 +201,7 @@ RunSummary Simulation::run(std::ostream& log) {
     s.residual_velocity = shot_->residual_velocity(*impactor_);
     s.absorbed_energy = initial_impactor_energy_ - impactor_->kinetic_energy();
     s.peak_force = shot_->peak_force();
+    s.perforation_rule = outcome == Outcome::Perforation ? rule : PerforationRule::None;
   }
   ScalarField damage("pdimpact::damage", n);
   compute_damage(damage);
@@ -216,8 +241,14 @@ RunSummary Simulation::run(std::ostream& log) {
        << "max_damage: " << s.max_damage << "\n";
   if (impactor_) {
     const RigidImpactor& m = *impactor_;
-    text << "outcome: " << to_string(s.outcome) << "\n"
-         << "impact_velocity_m_s: " << s.impact_velocity << "\n"
+    text << "outcome: " << to_string(s.outcome) << "\n";
+    if (s.perforation_rule != PerforationRule::None) {
+      text << "perforation_rule: "
+           << (s.perforation_rule == PerforationRule::PathClear ? "path_clear"
+                                                                : "rear_past_far_face")
+           << "\n";
+    }
+    text << "impact_velocity_m_s: " << s.impact_velocity << "\n"
          << "residual_velocity_m_s: " << s.residual_velocity << "\n"
          << "absorbed_energy_J: " << s.absorbed_energy << "\n"
          << "residual_energy_fraction: " << m.kinetic_energy() / initial_impactor_energy_ << "\n"

@@ -194,7 +194,8 @@ Simulation::Simulation(const input::Deck& deck)
   if (impactor_) {
     check_impactor_path(root.sublist("Impactor"), std::max(time.max_steps, total_steps_) * dt_);
     shot_.emplace(*impactor_, nodes_.x, grid_spacing_, solver.boolean("Rebound At Reversal"),
-                  solver.real("Rest Speed Fraction"));
+                  solver.real("Rest Speed Fraction"),
+                  solver.boolean("Perforation When Path Clear"));
     initial_impactor_energy_ = impactor_->kinetic_energy();
     end_steps_ = total_steps_;
     extension_chunk_ = time.extension_chunk;

@@ -33,8 +33,9 @@ std::uint64_t deck_fingerprint(const Teuchos::ParameterList& deck) {
   }
   if (physics.isSublist("Solver")) {
     Teuchos::ParameterList& solver = physics.sublist("Solver");
-    for (const char* name : {"End Time", "Number of Steps", "Stop When Decided",
-                             "Rebound At Reversal", "Maximum Extension", "Rest Speed Fraction"}) {
+    for (const char* name :
+         {"End Time", "Number of Steps", "Stop When Decided", "Rebound At Reversal",
+          "Perforation When Path Clear", "Maximum Extension", "Rest Speed Fraction"}) {
       solver.remove(name, false);
     }
   }

@@ -153,30 +153,92 @@ struct TrackerCase {
 
 TEST(ShotOutcome, EmbeddedOnlyAtRestAfterContactAndMissedWithoutContact) {
   TrackerCase c;
-  ShotTracker tracker(c.ball, c.x, 0.001, false, 0.05);
+  ShotTracker tracker(c.ball, c.x, 0.001, false, 0.05, false);
   c.ball.position = {0, 0, -0.004};  // rear at z = 1 mm, 3 mm before the exit plane
   c.ball.velocity = {0, 0, -9};      // forward, free of the target
-  EXPECT_EQ(tracker.decide(c.ball, true), Outcome::Undecided);  // not yet touched
+  EXPECT_EQ(tracker.decide(c.ball, true, false), Outcome::Undecided);  // not yet touched
   c.ball.force = {0, 0, 10};
   tracker.update(c.ball);  // it touched the target
-  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Undecided);
+  EXPECT_EQ(tracker.decide(c.ball, false, false), Outcome::Undecided);
   // Still moving forward at 9 % of its impact speed at the end: undecided, not embedded.
-  EXPECT_EQ(tracker.decide(c.ball, true), Outcome::Undecided);
+  EXPECT_EQ(tracker.decide(c.ball, true, false), Outcome::Undecided);
   c.ball.velocity = {0, 0, -4};  // 4 %: at rest in the target
-  EXPECT_EQ(tracker.decide(c.ball, true), Outcome::Embedded);
-  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Undecided);  // only at the end
-  c.ball.position = {0, 0, -0.008};                              // rear past the exit plane
-  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Perforation);
+  EXPECT_EQ(tracker.decide(c.ball, true, false), Outcome::Embedded);
+  EXPECT_EQ(tracker.decide(c.ball, false, false), Outcome::Undecided);  // only at the end
+  c.ball.position = {0, 0, -0.008};                                     // rear past the exit plane
+  EXPECT_EQ(tracker.decide(c.ball, false, false), Outcome::Perforation);
   c.ball.velocity = {0, 0, 4};  // backwards, no contact: a rebound
   c.ball.position = {0, 0, 0.01};
-  EXPECT_EQ(tracker.decide(c.ball, false), Outcome::Rebound);
+  EXPECT_EQ(tracker.decide(c.ball, false, false), Outcome::Rebound);
 
   TrackerCase untouched;
-  ShotTracker never(untouched.ball, untouched.x, 0.001, false, 0.05);
+  ShotTracker never(untouched.ball, untouched.x, 0.001, false, 0.05, false);
   untouched.ball.position = {0, 0, -0.008};
-  EXPECT_EQ(never.decide(untouched.ball, false), Outcome::Missed);
+  EXPECT_EQ(never.decide(untouched.ball, false, false), Outcome::Missed);
   untouched.ball.velocity = {0, 0, 4};
-  EXPECT_EQ(never.decide(untouched.ball, false), Outcome::Missed);
+  EXPECT_EQ(never.decide(untouched.ball, false, false), Outcome::Missed);
+}
+
+// The path-clear rule on the same sphere (its widest section, the centre, at z = 0.01 m):
+// may_clear once it moves forward after a touch with its centre past the exit plane; the
+// blockers are the nodes ahead of its centre less the clearance within its radius plus the
+// clearance, the slower ones always, the faster ones unless detached.
+TEST(ShotOutcome, PathClearRuleCountsWhatCouldStillBrakeTheImpactor) {
+  TrackerCase c;
+  ShotTracker tracker(c.ball, c.x, 0.001, false, 0.05, true);
+  c.ball.force = {0, 0, 10};
+  tracker.update(c.ball);
+  c.ball.position = {0, 0, -0.0015};  // centre 0.5 mm short of the exit plane at z = -2 mm
+  EXPECT_FALSE(tracker.may_clear(c.ball));
+  c.ball.position = {0, 0, -0.0025};
+  EXPECT_TRUE(tracker.may_clear(c.ball));
+  c.ball.velocity = {0, 0, 1};  // backwards
+  EXPECT_FALSE(tracker.may_clear(c.ball));
+  c.ball.velocity = {0, 0, -10};
+  RigidImpactor rough = c.ball;
+  rough.friction = 0.1;  // a rough surface brakes it at its side: the rule is off
+  EXPECT_FALSE(ShotTracker(rough, c.x, 0.001, false, 0.05, true).may_clear(c.ball));
+  EXPECT_FALSE(ShotTracker(c.ball, c.x, 0.001, false, 0.05, false).may_clear(c.ball));
+
+  const ShotTracker::PathRegion r = tracker.path_region(c.ball);
+  EXPECT_NEAR(r.centre[2], -0.0015, 1e-15);  // the centre moved back by the clearance
+  EXPECT_NEAR(r.radius, 0.006, 1e-15);
+  EXPECT_EQ(r.speed, 10);
+  // Nodes: ahead and slower; ahead and faster (then detached); behind the region; off the axis
+  // by more than the radius and clearance; ahead at the region's rim.
+  const double z[5] = {-0.004, -0.004, -0.001, -0.004, -0.002};
+  const double x[5] = {0.002, 0.0, 0.0, 0.0061, 0.0059};
+  const double vz[5] = {-3, -20, 0, 0, -10};
+  VectorField y("y", 5), v("v", 5);
+  ScalarField damage("damage", 5);
+  auto hy = Kokkos::create_mirror_view(y);
+  auto hv = Kokkos::create_mirror_view(v);
+  auto hd = Kokkos::create_mirror_view(damage);
+  for (int i = 0; i < 5; ++i) {
+    hy(i, 0) = x[i];
+    hy(i, 2) = z[i];
+    hv(i, 2) = vz[i];
+    hd(i) = i == 1 ? 1.0 : 0.5;
+  }
+  Kokkos::deep_copy(y, hy);
+  Kokkos::deep_copy(v, hv);
+  Kokkos::deep_copy(damage, hd);
+  PathBlockers b = count_path_blockers(r, y, v, ScalarField(), 5);
+  EXPECT_EQ(b.slower, 2);  // nodes 0 and 4 (as fast as it: not away from it)
+  EXPECT_EQ(b.faster, 1);  // node 1
+  b = count_path_blockers(r, y, v, damage, 5);
+  EXPECT_EQ(b.slower, 2);
+  EXPECT_EQ(b.faster, 0);                       // node 1 is a fragment flying away
+  b = count_path_blockers(r, y, v, damage, 1);  // only node 0 owned
+  EXPECT_EQ(b.slower, 1);
+
+  PerforationRule rule = PerforationRule::None;
+  EXPECT_EQ(tracker.decide(c.ball, false, false, &rule), Outcome::Undecided);
+  EXPECT_EQ(tracker.decide(c.ball, false, true, &rule), Outcome::Perforation);
+  EXPECT_EQ(rule, PerforationRule::PathClear);
+  c.ball.position = {0, 0, -0.008};  // rear past the exit plane: that rule first
+  EXPECT_EQ(tracker.decide(c.ball, false, true, &rule), Outcome::Perforation);
+  EXPECT_EQ(rule, PerforationRule::RearPastFarFace);
 }
 
 /// Shots at `speeds` with residual velocities on v_r = 0.8 sqrt(v^2 - 300^2) above 300 m/s.

@@ -50,6 +50,7 @@ struct RunSummary {
   double residual_velocity = 0;  // along the flight axis; < 0 rebound [m/s]
   double absorbed_energy = 0;    // impactor kinetic energy lost [J]
   double peak_force = 0;         // [N]
+  PerforationRule perforation_rule = PerforationRule::None;  // which rule decided a perforation
 };
 
 class Simulation {
@@ -182,6 +183,9 @@ class Simulation {
   bool extend_undecided_shot(std::ostream* log);
   /// The impactor's speed, contact and distance to the exit plane, in words.
   std::string shot_state() const;
+  /// Whether nothing in the target can brake the impactor any more (ShotTracker's path-clear
+  /// rule; collective): the nodes' damage is counted only where a node ahead flies faster.
+  bool impactor_path_clear() const;
 
   std::string file_;
   std::uint64_t physics_fingerprint_ = 0;  // input/deck_fingerprint.hpp, kept in checkpoints
