@@ -9,17 +9,22 @@ docs/results/ (the series' tables and each finished shot's small files) is commi
                        shots.csv and series.txt and each finished shot's files under the
                        directory name shots.csv gives it (results name it shot_NN_<speed>ft_s).
                        Refuses a RUN that already holds a series.
-  collect RUN RESULTS  copy back what RUN has finished: shots.csv, series.txt, v50.txt and
-                       each finished shot's shot.csv and summary.txt as shot_NN_<speed>ft_s.
+  collect RUN RESULTS  copy back what RUN has finished: series.txt, v50.txt, each finished
+                       shot's shot.csv and summary.txt as shot_NN_<speed>ft_s, and shots.csv
+                       with every finished shot (while a series runs, its shots.csv holds the
+                       nominal shots only: the ensemble's finished ones are in their own
+                       shot.csv until the series ends).
 
 usage: series_results.py seed RESULTS RUN | collect RUN RESULTS
 """
 import csv
 import os
+import re
 import shutil
 import sys
 
 SERIES_FILES = ("shots.csv", "series.txt", "v50.txt")
+SHOT_DIRECTORY = re.compile(r"shot_\d+")
 SHOT_FILES = ("shot.csv", "summary.txt")
 
 
@@ -58,12 +63,31 @@ def seed(results, run):
     print(f"{run}: {len(shots)} finished shots from {results}")
 
 
+def all_finished_shots(run):
+    """The header of RUN/shots.csv and its rows with those of the shots finished since, from
+    their own shot.csv, by shot number."""
+    rows = {int(r["shot"]): r for r in finished_shots(run)}
+    with open(os.path.join(run, "shots.csv"), newline="") as f:
+        header = next(csv.reader(f))
+    for name in sorted(os.listdir(run)):
+        own = os.path.join(run, name, "shot.csv")
+        if SHOT_DIRECTORY.fullmatch(name) and os.path.isfile(own):
+            with open(own, newline="") as f:
+                for r in csv.DictReader(f):
+                    rows.setdefault(int(r["shot"]), r)
+    return header, [rows[k] for k in sorted(rows)]
+
+
 def collect(run, results):
-    shots = finished_shots(run)
+    header, shots = all_finished_shots(run)
     for shot in shots:
         copy_present(SHOT_FILES, os.path.join(run, shot["directory"]),
                      os.path.join(results, results_name(shot)))
-    copy_present(SERIES_FILES, run, results)
+    copy_present(SERIES_FILES[1:], run, results)
+    with open(os.path.join(results, "shots.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=header, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(shots)
     print(f"{results}: {len(shots)} finished shots from {run}")
 
 

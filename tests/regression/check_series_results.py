@@ -3,8 +3,9 @@
 gives each finished shot the directory shots.csv names (shot_NN) with its shot.csv and
 summary.txt, byte for byte, and the series' tables; a second `seed` into the same directory is
 refused (exit 1) and leaves it alone; `collect` back into an empty directory gives the committed
-files again under their results names (shot_NN_<speed>ft_s); a directory without shots.csv is
-refused by both.
+files again under their results names (shot_NN_<speed>ft_s), and a shots.csv with every shot
+when the run's own holds the nominal shots only (as while a series runs); a directory without
+shots.csv is refused by both.
 
 usage: check_series_results.py <repository root> <work directory>
 """
@@ -59,6 +60,13 @@ check(again.returncode == 1 and "already holds a series" in again.stderr
       and os.path.getmtime(marker) == before,
       f"a second seed into {run} is refused (exit {again.returncode}): {again.stderr.strip()}")
 
+# A running series' shots.csv holds its nominal shots only; the ensemble's finished shots are
+# in their own shot.csv: collect takes both.
+with open(marker) as f:
+    lines = f.read().splitlines()
+nominal = [s for s in shots if s["seed"] == "0"]
+with open(marker, "w") as f:
+    f.write("\n".join(lines[:1 + len(nominal)]) + "\n")
 collected = tool_run("collect", run, back)
 check(collected.returncode == 0, f"collect: exit {collected.returncode} {collected.stderr.strip()}")
 for shot in shots:
@@ -69,6 +77,13 @@ for shot in shots:
         if os.path.isfile(source):
             check(filecmp.cmp(source, os.path.join(back, name, f), shallow=False),
                   f"collect: {name}/{f} round trips")
+
+with open(os.path.join(back, "shots.csv"), newline="") as f:
+    back_rows = list(csv.DictReader(f))
+check([(r["shot"], r["outcome"], r["seed"]) for r in back_rows] ==
+      [(r["shot"], r["outcome"], r["seed"]) for r in shots],
+      f"collect: shots.csv has all {len(shots)} shots, {len(nominal)} of them from the series' "
+      "table and the rest from their own shot.csv")
 
 empty = os.path.join(work, "empty")
 os.makedirs(empty)
