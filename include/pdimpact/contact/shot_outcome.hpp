@@ -7,8 +7,8 @@
 //                node lies ahead of that section less one grid spacing within its radius plus
 //                one grid spacing of its axis, but fragments (every bond broken) flying faster
 //                along the axis. Behind the widest section a frictionless surface faces sideways
-//                or back, so no node there can brake it: what it still meets it would have met
-//                before its rear cleared (path_region, count_path_blockers);
+//                or back, so contact there can only push it on (path_region,
+//                count_path_blockers);
 //   rebound:     it moves backwards (velocity along the axis < 0), touches no node now and
 //                touched the target before;
 //   missed:      it passed the far face, or turned back, without ever touching the target;
