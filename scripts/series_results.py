@@ -84,10 +84,12 @@ def collect(run, results):
         copy_present(SHOT_FILES, os.path.join(run, shot["directory"]),
                      os.path.join(results, results_name(shot)))
     copy_present(SERIES_FILES[1:], run, results)
-    with open(os.path.join(results, "shots.csv"), "w", newline="") as f:
+    table = os.path.join(results, "shots.csv")
+    with open(table + ".partial", "w", newline="") as f:  # complete or absent, as pdimpact's
         writer = csv.DictWriter(f, fieldnames=header, lineterminator="\n")
         writer.writeheader()
         writer.writerows(shots)
+    os.replace(table + ".partial", table)
     print(f"{results}: {len(shots)} finished shots from {run}")
 
 
