@@ -1,19 +1,21 @@
 #!/usr/bin/python3
 """Moves a `pdimpact v50` series between its run directory and its committed results.
 
-A paper series runs for hours and outlives a session, but a session's machine keeps nothing:
-the run directory (checkpoints, snapshots: gigabytes) is lost, the results directory in
+A paper series runs for hours and outlives a session, but a session's machine may keep nothing:
+the run directory (checkpoints, snapshots: gigabytes) is then lost, the results directory in
 docs/results/ (the series' tables and each finished shot's small files) is committed.
 
   seed RESULTS RUN     make RUN a directory `pdimpact v50 --resume` continues: the series'
                        shots.csv and series.txt and each finished shot's files under the
                        directory name shots.csv gives it (results name it shot_NN_<speed>ft_s).
                        Refuses a RUN that already holds a series.
-  collect RUN RESULTS  copy back what RUN has finished: series.txt, v50.txt, each finished
-                       shot's shot.csv and summary.txt as shot_NN_<speed>ft_s, and shots.csv
-                       with every finished shot (while a series runs, its shots.csv holds the
+  collect RUN RESULTS  copy back what RUN has finished: series.txt, each finished shot's
+                       shot.csv and summary.txt as shot_NN_<speed>ft_s, and shots.csv with
+                       every finished shot (while a series runs, its shots.csv holds the
                        nominal shots only: the ensemble's finished ones are in their own
-                       shot.csv until the series ends).
+                       shot.csv until the series ends); v50.txt only if it counts every
+                       finished shot (a series cut off writes none after its last start: then
+                       make it with `pdimpact v50 ... --report` on a copy of RUN).
 
 usage: series_results.py seed RESULTS RUN | collect RUN RESULTS
 """
@@ -78,12 +80,30 @@ def all_finished_shots(run):
     return header, [rows[k] for k in sorted(rows)]
 
 
+def counted_shots(v50):
+    """The `shots:` count of a v50.txt, or None where there is none."""
+    if not os.path.isfile(v50):
+        return None
+    with open(v50) as f:
+        for line in f:
+            if line.startswith("shots:"):
+                return int(line.split(":")[1])
+    return None
+
+
 def collect(run, results):
     header, shots = all_finished_shots(run)
     for shot in shots:
         copy_present(SHOT_FILES, os.path.join(run, shot["directory"]),
                      os.path.join(results, results_name(shot)))
-    copy_present(SERIES_FILES[1:], run, results)
+    copy_present(["series.txt"], run, results)
+    v50 = os.path.join(run, "v50.txt")
+    counted = counted_shots(v50)
+    if counted == len(shots):
+        copy_present(["v50.txt"], run, results)
+    elif counted is not None:
+        print(f"{v50} counts {counted} of the {len(shots)} finished shots: not copied; make it "
+              "with `pdimpact v50 ... --report` on a copy of the run directory")
     table = os.path.join(results, "shots.csv")
     with open(table + ".partial", "w", newline="") as f:  # complete or absent, as pdimpact's
         writer = csv.DictWriter(f, fieldnames=header, lineterminator="\n")

@@ -4,8 +4,9 @@ gives each finished shot the directory shots.csv names (shot_NN) with its shot.c
 summary.txt, byte for byte, and the series' tables; a second `seed` into the same directory is
 refused (exit 1) and leaves it alone; `collect` back into an empty directory gives the committed
 files again under their results names (shot_NN_<speed>ft_s), and a shots.csv with every shot
-when the run's own holds the nominal shots only (as while a series runs); a directory without
-shots.csv is refused by both.
+when the run's own holds the nominal shots only (as while a series runs), and v50.txt only
+where it counts every finished shot (a stale one, from before the last shots, is left out and
+named); a directory without shots.csv is refused by both.
 
 usage: check_series_results.py <repository root> <work directory>
 """
@@ -84,6 +85,19 @@ check([(r["shot"], r["outcome"], r["seed"]) for r in back_rows] ==
       [(r["shot"], r["outcome"], r["seed"]) for r in shots],
       f"collect: shots.csv has all {len(shots)} shots, {len(nominal)} of them from the series' "
       "table and the rest from their own shot.csv")
+
+check(filecmp.cmp(os.path.join(results, "v50.txt"), os.path.join(back, "v50.txt"), shallow=False),
+      "collect: v50.txt, which counts every finished shot, round trips")
+with open(os.path.join(run, "v50.txt")) as f:
+    stale = f.read().replace(f"shots: {len(shots)}\n", f"shots: {len(shots) - 1}\n")
+with open(os.path.join(run, "v50.txt"), "w") as f:
+    f.write(stale)
+again_back = os.path.join(work, "back_stale")
+collected = tool_run("collect", run, again_back)
+check(collected.returncode == 0 and not os.path.exists(os.path.join(again_back, "v50.txt"))
+      and f"counts {len(shots) - 1} of the {len(shots)} finished shots" in collected.stdout,
+      f"collect: a v50.txt counting {len(shots) - 1} of {len(shots)} shots is left out and named: "
+      f"{collected.stdout.strip()}")
 
 empty = os.path.join(work, "empty")
 os.makedirs(empty)
