@@ -14,8 +14,9 @@ docs/results/ (the series' tables and each finished shot's small files) is commi
                        every finished shot (while a series runs, its shots.csv holds the
                        nominal shots only: the ensemble's finished ones are in their own
                        shot.csv until the series ends); v50.txt only if it counts every
-                       finished shot (a series cut off writes none after its last start: then
-                       make it with `pdimpact v50 ... --report` on a copy of RUN).
+                       finished shot (pdimpact writes it when a series or a --report ends, so
+                       a series cut off leaves an older one: then make it with `pdimpact v50
+                       ... --report` on a copy of RUN).
 
 usage: series_results.py seed RESULTS RUN | collect RUN RESULTS
 """
