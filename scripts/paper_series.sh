@@ -35,7 +35,7 @@ set_args=()
 for s in "${settings[@]}"; do set_args+=(--set "$s"); done
 export OMP_NUM_THREADS=${THREADS:-2} OMP_PROC_BIND=spread OMP_PLACES=threads
 # Transparent huge pages for the large arrays where the system leaves them to madvise (glibc
-# 2.35+; older ones ignore it): results bitwise the same, steps 2-4 % faster (perf/README.md).
+# 2.35+; older ones ignore it): results bitwise the same, steps 1.6-4 % faster (perf/README.md).
 export GLIBC_TUNABLES=${GLIBC_TUNABLES:-glibc.malloc.hugetlb=1}
 exec nice "${PDIMPACT:-$root/build/src/pdimpact}" v50 "$root/$deck" --output "$run" --resume \
   "${set_args[@]}"
