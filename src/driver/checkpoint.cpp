@@ -185,9 +185,12 @@ void Simulation::restore_checkpoint(const std::string& path) {
   if (short_range_ && file.has_attribute("short_range_energy")) {
     short_range_->restore_energy(rank == 0 ? file.read_attribute("short_range_energy") : 0);
   }
-  if (step_ >= total_steps_) {
+  // A shot's checkpoint may lie in its extension past End Time (run() extends it again).
+  const long last = shot_ ? std::max(max_steps_, total_steps_) : total_steps_;
+  if (step_ >= last) {
     throw RunError(path + " is at step " + std::to_string(step_) +
-                   ", not before the deck's last (" + std::to_string(total_steps_) + ")");
+                   ", not before the deck's last (" + std::to_string(last) +
+                   (shot_ ? ", End Time and its Maximum Extension)" : ")"));
   }
   earlier_wall_seconds_ = file.has_attribute("wall_time") ? file.read_attribute("wall_time") : -1.0;
   continued_directory_ = std::filesystem::path(path).parent_path().string();

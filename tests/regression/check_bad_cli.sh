@@ -30,6 +30,7 @@ expect 2 "pdimpact v50 --groups: give a whole number" "$exe" v50 "$deck" --group
 expect 1 "/dev/zero: the deck file is not a regular file" "$exe" check /dev/zero
 expect 1 "the deck file is a directory, not a deck file" "$exe" check "$work"
 # A shots table with a non-number where a speed belongs (a hand-edited or damaged table).
+rm -rf "$work/series"  # a series.txt left by an earlier run would name another deck
 mkdir -p "$work/series"
 printf '%s\n%s\n' \
   "shot,impact_velocity_m_s,impact_velocity_ft_s,residual_velocity_m_s,outcome,absorbed_energy_J,peak_force_N,wall_time_s,seed,impact_offset_m,obliquity_deg,directory" \
