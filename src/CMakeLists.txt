@@ -64,9 +64,11 @@ add_library(pdimpact_core
   driver/progress.cpp
   driver/check_report.cpp
   driver/checkpoint.cpp
+  driver/stable_step_estimate.cpp
   driver/ballistic_limit.cpp
   driver/shot_table.cpp
   parallel/comm.cpp
+  parallel/exact_sum.cpp
   parallel/decomposition.cpp
   parallel/halo.cpp
   parallel/partition.cpp

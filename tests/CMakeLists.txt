@@ -30,6 +30,7 @@ add_executable(pdimpact_unit_tests
   unit/test_snapshot_schedule.cpp
   unit/test_progress.cpp
   unit/test_interply_cohesive.cpp
+  unit/test_stable_step.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_definitions(pdimpact_unit_tests PRIVATE PDIMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

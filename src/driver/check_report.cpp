@@ -230,8 +230,9 @@ void Simulation::print_check(std::ostream& os) const {
        << m.friction << "\n"
        << "    stable step without contact " << format(bond_stable_dt_, units::kTime) << "\n";
   }
-  os << "  stable time step:      " << format(stable_dt_, units::kTime)
-     << " (Silling-Askari, before the safety factor)\n"
+  os << "  stable time step:      " << format(stable_dt_, units::kTime) << " ("
+     << stable_step_method_ << ", before the safety factor; Silling-Askari "
+     << format(silling_askari_dt_, units::kTime) << ")\n"
      << "  time step:             " << format(dt_, units::kTime) << " (safety factor "
      << safety_factor_ << ")\n"
      << "  steps:                 " << total_steps_

@@ -152,8 +152,16 @@ Simulation::Simulation(const input::Deck& deck)
                          properties_.stiffness, nodes_.volume, nodes_.global_id, nodes_.owned);
     short_range_stiffness = short_range_->stable_step_stiffness();
   }
-  bond_stable_dt_ = stable_step(0, 0);
-  stable_dt_ = stable_step(contact_spring, short_range_stiffness);
+  stable_step_method_ = solver.text("Stable Step");
+  silling_askari_dt_ = stable_step(contact_spring, short_range_stiffness);
+  if (stable_step_method_ == "Highest Mode") {
+    stable_dt_ = 2 / std::sqrt(highest_mode_rate_squared(contact_spring, short_range_stiffness));
+    const bool springs = contact_spring > 0 || short_range_stiffness > 0;
+    bond_stable_dt_ = springs ? 2 / std::sqrt(highest_mode_rate_squared(0, 0)) : stable_dt_;
+  } else {
+    bond_stable_dt_ = stable_step(0, 0);
+    stable_dt_ = silling_askari_dt_;
+  }
   if (!std::isfinite(stable_dt_)) {
     solver.fail("Time Step",
                 "no node has a bond, so there is no stable time step; is the horizon "
@@ -400,14 +408,16 @@ BondKernelData Simulation::bond_data() const {
                         FlagField()};
 }
 
+void Simulation::compute_bond_forces() {
+  const BondModelInput in = bond_model_input();
+  for (std::size_t k = 0; k < bond_models_.size(); ++k) {
+    bond_models_[k]->compute_forces(in, f_, k > 0);
+  }
+}
+
 void Simulation::compute_forces() {
   timers_.time("halo exchange", [&] { partition_.halo.exchange(y_); });
-  timers_.time("bond forces", [&] {
-    const BondModelInput in = bond_model_input();
-    for (std::size_t k = 0; k < bond_models_.size(); ++k) {
-      bond_models_[k]->compute_forces(in, f_, k > 0);
-    }
-  });
+  timers_.time("bond forces", [&] { compute_bond_forces(); });
   const ForceInput in{y_, v_, nodes_.volume, nodes_.global_id, nodes_.owned, time_};
   for (const auto& term : force_terms_) timers_.time(term->phase(), [&] { term->add(in, f_); });
 }

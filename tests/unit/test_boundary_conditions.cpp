@@ -45,16 +45,18 @@ TEST(BoundaryConditions, FixedAndPrescribedVelocity) {
   auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.displacement());
   auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.velocity());
   auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.nodes().x);
-  // Top displacement: the ramp integrates to -(t - ramp/2) x 1 m/s (midpoint rule is exact for
-  // a piecewise-linear velocity up to one step at the ramp's kink).
+  // Top displacement: the ramp integrates to -(t - ramp/2) x 1 m/s. The drift's midpoint rule
+  // is exact on each linear piece; the one step holding the ramp's kink errs by at most
+  // slope x dt^2 / 8 (slope 1 m/s per 1 us).
   const double t = sim.time();
   const double expected_top = -(t - 0.5e-6);
+  const double kink_error = 1e6 * sim.time_step() * sim.time_step() / 8;
   for (int i = 0; i < sim.nodes().count; ++i) {
     if (x(i, 2) < 1e-3) {
       for (int d = 0; d < 3; ++d) EXPECT_EQ(u(i, d), 0.0) << i;
     }
     if (x(i, 2) > 7e-3) {
-      EXPECT_NEAR(u(i, 2), expected_top, sim.time_step() * 1e-2);
+      EXPECT_NEAR(u(i, 2), expected_top, kink_error);
       EXPECT_DOUBLE_EQ(v(i, 2), -1.0);
     }
   }

@@ -155,12 +155,20 @@ class Simulation {
   /// The forces besides the bonds', in the order they are added: body forces, short-range
   /// forces, the impactor's contact.
   void assemble_force_terms();
+  /// The bond models' forces into f_ from y_ (its ghosts current).
+  void compute_bond_forces();
   void compute_forces();
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
   void kick_impactor(double h);
-  /// Stable step of the active bond model with a contact spring and extra stiffness.
+  /// Silling-Askari stable step of the bond models with a contact spring and extra stiffness.
   double stable_step(double node_spring, double extra_per_volume) const;
+  /// The highest squared angular frequency [1/s^2] of the bond models' forces linearised
+  /// about the reference state, with every node free and on a spring to the ground of
+  /// 2 (node_spring / V + extra_per_volume) per volume (a contact spring and further stiffness
+  /// as Silling-Askari counts them), by power iteration (driver/stable_step_estimate.cpp);
+  /// infinite where a density or modulus is too extreme to compute with. Leaves y_ = x, f_ = 0.
+  double highest_mode_rate_squared(double node_spring, double extra_per_volume);
   /// Largest spring stiffness of a node on its bonds [N/m] (default contact stiffness).
   double node_stiffness() const;
   /// 1 for each free velocity component of the owned nodes, 0 where a condition holds it.
@@ -240,6 +248,8 @@ class Simulation {
   VectorField y_previous_;  // with a lamina: the positions before this step's drift
   double stable_dt_ = 0;
   double bond_stable_dt_ = 0;        // without the contact spring
+  double silling_askari_dt_ = 0;     // Silling and Askari's bound, for `check`
+  std::string stable_step_method_;   // Solver/Stable Step
   std::string continued_directory_;  // restore_checkpoint's
   // Wall time of the run before the restored checkpoint (its record; < 0: the checkpoint has
   // none) and this process's clock since its run began: a checkpoint stores their sum.
