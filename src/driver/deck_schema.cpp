@@ -80,7 +80,7 @@ input::SchemaPtr solver_schema() {
               "stiffness as a spring to the ground, weighted as Silling-Askari counts them); "
               "the same on any number of threads and ranks. Silling-Askari: each node's bound "
               "with every neighbour moving against it along every bond, which no mode does "
-              "(shorter by 3-9 % on the paper's laminate decks, whose thin layers set the step, "
+              "(shorter by 4-9 % on the paper's laminate decks, whose thin layers set the step, "
               "and by about half on PMB lattices)",
               {"Highest Mode", "Silling-Askari"}, "Highest Mode")
       .real("Safety Factor", "Fraction of the stable time step used", "0.8",
