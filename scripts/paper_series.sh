@@ -18,10 +18,12 @@ case $series in
               "Ballistic Limit/Impact Point Scatter=0.1 in" "Ballistic Limit/Obliquity Scatter=2 deg"
               "Output/Checkpoint Interval=2000") ;;
   stringer_ply_by_ply)
-    # 440 ft/s first: a perforation there screens V50 by its absorbed energy and, with one
-    # rebound at 420 ft/s, closes the 20 ft/s bracket issue 13 allows for this panel.
+    # 440 ft/s first (it perforated at 33.8 m/s, 2026-12-25), then 420 ft/s: a rebound there
+    # closes the 20 ft/s bracket issue 13 allows for this panel; a perforation asks for a
+    # lower speed in this list (the driver bisects only between a stopped and a perforating
+    # shot).
     deck=xml/impact/stringer_panel_ply_by_ply.xml
-    settings=("Ballistic Limit/Velocities=440 ft/s" "Ballistic Limit/Tolerance=20 ft/s"
+    settings=("Ballistic Limit/Velocities=440 420 ft/s" "Ballistic Limit/Tolerance=20 ft/s"
               "Output/Checkpoint Interval=1000") ;;
   *) echo "error: unknown series '$series' (expected stringer_h3 or stringer_ply_by_ply)" >&2; exit 2 ;;
 esac
