@@ -29,6 +29,7 @@ add_library(pdimpact_core
   solver/lamina_bond_model.cpp
   solver/lamina_forces.cpp
   solver/viscous_step.cpp
+  solver/interply_inertia.cpp
   solver/lamina_damage.cpp
   contact/rigid_impactor.cpp
   contact/impactor_shapes.cpp

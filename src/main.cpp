@@ -159,6 +159,7 @@ int run_command(const std::string& command, const std::string& deck_file,
       return 0;
     }
     out << "Deck " << deck_file << " is valid.\n\n";
+    simulation->find_step_without_contact();
     simulation->print_check(out);
     out << "\nParameters as run (* a default: not set by the deck; --xml for the XML):\n"
         << pdimpact::input::deck_report(deck->list());

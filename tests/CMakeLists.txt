@@ -31,6 +31,7 @@ add_executable(pdimpact_unit_tests
   unit/test_progress.cpp
   unit/test_interply_cohesive.cpp
   unit/test_stable_step.cpp
+  unit/test_interply_inertia.cpp
 )
 target_link_libraries(pdimpact_unit_tests PRIVATE pdimpact_core GTest::gtest)
 target_compile_definitions(pdimpact_unit_tests PRIVATE PDIMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -108,6 +109,12 @@ add_test(NAME cli_threads_1_vs_2_rate_term
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/threads_rate
           --velocity "0 0 -800 ft/s" --rate-time "0.16 us")
+add_test(NAME cli_threads_1_vs_2_interply_inertia
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/stringer_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/threads_inertia --velocity "0 0 -800 ft/s"
+          --rate-time "0.16 us" --set "Solver/Interply Inertia=0.5" --end-time "0.1 ms"
+          --set "Solver/Maximum Extension=0 s")
 add_test(NAME cli_checkpoint_restart
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_check)
@@ -115,6 +122,10 @@ add_test(NAME cli_checkpoint_restart_laminate_rate_term
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_laminate
           --velocity "0 0 -800 ft/s" --rate-time "0.16 us")
+add_test(NAME cli_checkpoint_restart_interply_inertia
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_inertia
+          --velocity "0 0 -800 ft/s" --rate-time "0.16 us" --inertia 0.5)
 add_test(NAME cli_coupon_tension_0
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/coupon_0
@@ -210,6 +221,11 @@ add_test(NAME mpi_1_vs_2_ranks_rate_term
   COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_rate
           --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s" --rate-time "0.16 us")
+add_test(NAME mpi_1_vs_2_ranks_interply_inertia
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_inertia
+          --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s" --rate-time "0.16 us"
+          --set "Solver/Interply Inertia=0.5")
 add_test(NAME mpi_bad_launches
   COMMAND ${regression}/check_bad_launches.sh $<TARGET_FILE:pdimpact> "${MPIEXEC_EXECUTABLE}"
           ${regression}/decks ${CMAKE_CURRENT_BINARY_DIR}/bad_launches)
@@ -238,6 +254,6 @@ add_test(NAME mpi_checkpoint_2_ranks_restart_1_stringer_noodle
 # transport ("Read -1, expected ..."): copy through shared buffers instead (tests only).
 set_tests_properties(mpi_1_vs_2_ranks_pmb mpi_1_vs_2_ranks_laminate_coupon
   mpi_1_vs_2_ranks_flat_panel_impact mpi_1_vs_2_ranks_stringer_impact
-  mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_bad_launches mpi_v50_series_and_resume
+  mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_1_vs_2_ranks_interply_inertia mpi_bad_launches mpi_v50_series_and_resume
   mpi_v50_ensemble_groups_and_resume mpi_full_disk_ends_every_rank mpi_checkpoint_2_ranks_restart_1
   mpi_checkpoint_2_ranks_restart_1_stringer_noodle PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -234,8 +234,15 @@ void Simulation::print_check(std::ostream& os) const {
      << stable_step_method_ << ", before the safety factor; Silling-Askari "
      << format(silling_askari_dt_, units::kTime) << ")\n"
      << "  time step:             " << format(dt_, units::kTime) << " (safety factor "
-     << safety_factor_ << ")\n"
-     << "  steps:                 " << total_steps_
+     << safety_factor_ << ")\n";
+  if (inertia_) {
+    os << "  interply inertia:      the mass gains " << inertia_->beta() / (dt_ * dt_)
+       << " dt^2 K_ip (made for a step of " << format(inertia_made_for_, units::kTime)
+       << ", found in " << inertia_rounds_ << " rounds of the estimate); "
+       << comm::sum(inertia_->columns()) << " columns of up to "
+       << comm::max(static_cast<double>(inertia_->longest_column())) << " nodes\n";
+  }
+  os << "  steps:                 " << total_steps_
      << " to t = " << format(total_steps_ * dt_, units::kTime) << "\n";
   if (viscous_) {
     const double lambda = viscous_->spectral_bound();

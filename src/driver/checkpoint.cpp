@@ -143,6 +143,7 @@ void Simulation::restore_checkpoint(const std::string& path) {
   const std::vector<std::int64_t> local_nodes(partition_.local_to_global.begin(),
                                               partition_.local_to_global.end());
   const VectorField fields[] = {u_, v_, y_, f_};
+  a_current_ = false;  // the accelerations follow from the restored forces
   std::vector<double> block(static_cast<std::size_t>(nodes.count) * 3);
   for (int k = 0; k < 4; ++k) {
     file.read_rows(kFields[k], H5T_NATIVE_DOUBLE, block.data(), global_nodes_, 3, nodes.first,
@@ -181,6 +182,7 @@ void Simulation::restore_checkpoint(const std::string& path) {
     Kokkos::deep_copy(lamina_->breakage_energy, 0.0);
     lamina_->breakage_energy_before = rank == 0 ? file.read_attribute("breakage_dissipation") : 0;
   }
+  if (inertia_) inertia_->update_links(VectorField(), ScalarField());  // the restored damage
   // The restart step's history row, before any force evaluation (older checkpoints lack it).
   if (short_range_ && file.has_attribute("short_range_energy")) {
     short_range_->restore_energy(rank == 0 ? file.read_attribute("short_range_energy") : 0);

@@ -83,6 +83,15 @@ input::SchemaPtr solver_schema() {
               "(shorter by 4-9 % on the paper's laminate decks, whose thin layers set the step, "
               "and by about half on PMB lattices)",
               {"Highest Mode", "Silling-Askari"}, "Highest Mode")
+      .real(
+          "Interply Inertia",
+          "alpha of the interply inertia (solver/interply_inertia.hpp): the mass matrix "
+          "gains alpha dt^2 times the interply pairs' stiffness, so that the layers' "
+          "through-thickness modes, which set a laminate's step, slow to dt omega < 1 / "
+          "sqrt(alpha) and the in-layer modes or contact set it instead; motions with dt omega << "
+          "1 change their mass by about alpha (dt omega)^2. Needs Stable Step = Highest Mode "
+          "and interply pairs in columns on one rank. 0: off",
+          "0", non_negative())
       .real("Safety Factor", "Fraction of the stable time step used", "0.8",
             above_zero_at_most(1.0))
       .boolean("Force Time Step", "Accept a Time Step above the stable limit (unsafe)", false)

@@ -152,16 +152,28 @@ Simulation::Simulation(const input::Deck& deck)
                          properties_.stiffness, nodes_.volume, nodes_.global_id, nodes_.owned);
     short_range_stiffness = short_range_->stable_step_stiffness();
   }
-  stable_step_method_ = solver.text("Stable Step");
-  silling_askari_dt_ = stable_step(contact_spring, short_range_stiffness);
-  if (stable_step_method_ == "Highest Mode") {
-    stable_dt_ = 2 / std::sqrt(highest_mode_rate_squared(contact_spring, short_range_stiffness));
-    const bool springs = contact_spring > 0 || short_range_stiffness > 0;
-    bond_stable_dt_ = springs ? 2 / std::sqrt(highest_mode_rate_squared(0, 0)) : stable_dt_;
-  } else {
-    bond_stable_dt_ = stable_step(0, 0);
-    stable_dt_ = silling_askari_dt_;
+  const double interply_inertia = solver.real("Interply Inertia");
+  if (interply_inertia > 0) {
+    if (!lamina_ || !lamina_->has_interply) {
+      solver.fail("Interply Inertia",
+                  "needs a laminate region with bonded layers (interply pairs); this deck has "
+                  "none, so give 0");
+    }
+    if (solver.text("Stable Step") != "Highest Mode") {
+      solver.fail("Interply Inertia",
+                  "needs Stable Step = Highest Mode (Silling-Askari's bound does not know the "
+                  "added mass)");
+    }
+    VectorField every_free("pdimpact::every_component_free", n);
+    Kokkos::deep_copy(every_free, 1.0);
+    try {
+      inertia_.emplace(*lamina_, properties_.density, nodes_.volume, every_free, interply_inertia);
+    } catch (const std::invalid_argument& e) {
+      solver.fail("Interply Inertia", e.what());
+    }
+    a_ = VectorField("pdimpact::a", n);
   }
+  find_stable_step(solver, contact_spring, short_range_stiffness);
   if (!std::isfinite(stable_dt_)) {
     solver.fail("Time Step",
                 "no node has a bond, so there is no stable time step; is the horizon "
@@ -416,8 +428,11 @@ void Simulation::compute_bond_forces() {
 }
 
 void Simulation::compute_forces() {
+  a_current_ = false;
   timers_.time("halo exchange", [&] { partition_.halo.exchange(y_); });
   timers_.time("bond forces", [&] { compute_bond_forces(); });
+  // Pairs that softened or broke leave the added mass; its kinetic energy there is released.
+  if (inertia_) inertia_->update_links(v_, lamina_->breakage_energy);
   const ForceInput in{y_, v_, nodes_.volume, nodes_.global_id, nodes_.owned, time_};
   for (const auto& term : force_terms_) timers_.time(term->phase(), [&] { term->add(in, f_); });
 }
@@ -436,9 +451,21 @@ void Simulation::apply_constraints(double time) {
   });
 }
 
+void Simulation::kick(double h) {
+  timers_.time("integration", [&] {
+    if (!inertia_) {
+      half_kick(v_, f_, properties_.density, h, nodes_.owned);
+      return;
+    }
+    if (!a_current_) inertia_->solve(f_, a_);
+    a_current_ = true;
+    add_scaled(v_, a_, h, nodes_.owned);
+  });
+}
+
 void Simulation::step() {
   const int n = nodes_.owned;
-  timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
+  kick(0.5 * dt_);
   kick_impactor(0.5 * dt_);
   apply_constraints(time_ + 0.5 * dt_);
   timers_.time("integration", [&] {
@@ -451,10 +478,19 @@ void Simulation::step() {
   time_ += dt_;
   ++step_;
   compute_forces();
-  timers_.time("integration", [&] { half_kick(v_, f_, properties_.density, 0.5 * dt_, n); });
+  kick(0.5 * dt_);
   kick_impactor(0.5 * dt_);
   apply_constraints(time_);
-  if (viscous_) timers_.time("rate term", [&] { viscous_->apply(y_, v_, partition_.halo); });
+  if (!viscous_) return;
+  timers_.time("rate term", [&] {
+    // The substep acts with the lumped mass; what it takes from the added mass's kinetic
+    // energy is dissipated too.
+    const double added = inertia_ ? inertia_->added_kinetic_energy(v_) : 0.0;
+    viscous_->apply(y_, v_, partition_.halo);
+    if (inertia_) {
+      viscous_->set_dissipated(viscous_->dissipated() + added - inertia_->added_kinetic_energy(v_));
+    }
+  });
 }
 
 double Simulation::viscous_dissipation() const {
@@ -492,7 +528,9 @@ VectorField Simulation::free_components() const {
 }
 
 double Simulation::kinetic_energy() const {
-  return comm::sum(pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.owned));
+  const double added = inertia_ ? inertia_->added_kinetic_energy(v_) : 0.0;
+  return comm::sum(added +
+                   pdimpact::kinetic_energy(v_, properties_.density, nodes_.volume, nodes_.owned));
 }
 
 std::int64_t Simulation::broken_bonds() const {

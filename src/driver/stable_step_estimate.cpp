@@ -27,6 +27,10 @@ constexpr int kIterations = 60;
 /// 1e-7, far below any failure or softening onset, yet far above the positions' round-off.
 constexpr double kAmplitude = 1e-8;
 constexpr std::uint64_t kStartSeed = 0x5ab1e57e9ULL;
+/// With the interply inertia: at most this many estimates, each with the mass made for the
+/// step the one before gave, stopping once the step grows by less than kInertiaConverged.
+constexpr int kInertiaRounds = 5;
+constexpr double kInertiaConverged = 0.02;
 
 double largest_component(const VectorField& u, int count) {
   double high = 0;
@@ -82,7 +86,8 @@ double Simulation::highest_mode_rate_squared(double node_spring, double extra_pe
     compute_bond_forces();
     // Rayleigh quotient in the mass inner product, u . K u / u . M u with u = mode / largest
     // and K u = -f / amplitude + D u per volume, D the node's springs as Silling-Askari counts
-    // them (2 (k / V + extra)); the next iterate is M^-1 K u.
+    // them (2 (k / V + extra)); the next iterate is M^-1 K u (M* with the interply inertia).
+    const bool added_mass = inertia_.has_value();
     Kokkos::parallel_for(
         "pdimpact::mode_rayleigh", NodeRange(0, owned), KOKKOS_LAMBDA(int i) {
           const double springs = 2 * (node_spring / volume(i) + extra_per_volume);
@@ -92,22 +97,77 @@ double Simulation::highest_mode_rate_squared(double node_spring, double extra_pe
             const double u = unit * mode(i, d), k = springs * u - f(i, d) / amplitude;
             ku += u * k;
             uu += u * u;
-            mode(i, d) = k * inverse;
+            if (added_mass) {
+              f(i, d) = k;
+              mode(i, d) = u;
+            } else {
+              mode(i, d) = k * inverse;
+            }
           }
           work(i) = volume(i) * ku;
           mass(i) = volume(i) * density(i) * uu;
         });
+    if (added_mass) {
+      inertia_->mass_norm_terms(mode, mass);
+      inertia_->solve(f_, mode);
+    }
     rate_squared = exact_sum(work, owned) / exact_sum(mass, owned);
     if (!std::isfinite(rate_squared)) return std::numeric_limits<double>::infinity();
   }
   Kokkos::deep_copy(y_, nodes_.x);
   Kokkos::deep_copy(f_, 0.0);
+  a_current_ = false;
   std::int64_t broken_after = 0;
   for (const auto& model : bond_models_) broken_after += model->broken_bond_copies();
   if (comm::sum(broken_after - broken_before) != 0) {
     throw std::logic_error("the stable step's probing mode broke bonds");
   }
   return rate_squared;
+}
+
+void Simulation::find_stable_step(const input::Section& solver, double contact_spring,
+                                  double short_range_stiffness) {
+  stable_step_method_ = solver.text("Stable Step");
+  silling_askari_dt_ = stable_step(contact_spring, short_range_stiffness);
+  if (stable_step_method_ != "Highest Mode") {
+    stable_dt_ = silling_askari_dt_;
+    return;
+  }
+  const auto highest_mode_step = [&](double spring, double extra) {
+    return 2 / std::sqrt(highest_mode_rate_squared(spring, extra));
+  };
+  if (!inertia_) {
+    stable_dt_ = highest_mode_step(contact_spring, short_range_stiffness);
+    return;
+  }
+  // The added mass is made for the step before (first Silling-Askari's): each estimate's step
+  // is stable with the mass it was found with, and lengthens the next; the last one's mass is
+  // kept.
+  stable_dt_ = silling_askari_dt_;
+  const double safety = solver.real("Safety Factor");
+  for (int round = 1; round <= kInertiaRounds && std::isfinite(stable_dt_); ++round) {
+    inertia_rounds_ = round;
+    inertia_made_for_ = safety * stable_dt_;
+    inertia_->set_step(inertia_made_for_);
+    stable_dt_ = highest_mode_step(contact_spring, short_range_stiffness);
+    if (safety * stable_dt_ < inertia_made_for_ * (1 + kInertiaConverged)) break;
+  }
+  inertia_->set_free(free_components());
+}
+
+void Simulation::find_step_without_contact() {
+  if (stable_step_method_ != "Highest Mode") {
+    bond_stable_dt_ = stable_step(0, 0);
+    return;
+  }
+  // The estimate holds no component; the run's held ones come back after it.
+  if (inertia_) {
+    VectorField every_free("pdimpact::every_component_free", nodes_.count);
+    Kokkos::deep_copy(every_free, 1.0);
+    inertia_->set_free(every_free);
+  }
+  bond_stable_dt_ = 2 / std::sqrt(highest_mode_rate_squared(0, 0));
+  if (inertia_) inertia_->set_free(free_components());
 }
 
 }  // namespace pdimpact

@@ -26,6 +26,13 @@ void drift(const VectorField& u, const VectorField& y, const VectorField& x, con
       });
 }
 
+void add_scaled(const VectorField& u, const VectorField& w, double h, int count) {
+  Kokkos::parallel_for(
+      "pdimpact::kick", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < 3; ++d) u(i, d) += h * w(i, d);
+      });
+}
+
 double kinetic_energy(const VectorField& v, const ScalarField& density, const ScalarField& volume,
                       int count) {
   double e = 0;

@@ -11,12 +11,13 @@ ranks, so the files are compared node by node: mesh.h5 and every snapshot datase
 
 usage: compare_runs.py <pdimpact> <deck> <work directory> [--mpiexec "<launcher, e.g. mpirun -np 2>"]
                        [--velocity "<impactor velocity>"] [--rate-time "<Rate Time>"]
-                       [--end-time "<End Time>"]
+                       [--end-time "<End Time>"] [--set "<Path=value>"]
   without --mpiexec: 1 thread against 2 threads;
   with it: 1 rank against the launcher's ranks (launcher + pdimpact), 1 thread each;
   --velocity: run a copy of the deck with this Impactor/Velocity;
   --rate-time: ... with this Rate Time in its material (the rate term's split step);
-  --end-time: run both with this Solver/End Time (--set).
+  --end-time: run both with this Solver/End Time (--set);
+  --set: run both with this deck value changed (pdimpact's --set; may be repeated).
 """
 import csv
 import os
@@ -87,6 +88,9 @@ def main():
     (a_name, b_name) = runs
     dirs = {name: os.path.join(work, name.replace(" ", "_")) for name in runs}
     extra = ["--set", "Solver/End Time=" + options["--end-time"]] if "--end-time" in options else []
+    for flag, value in zip(sys.argv[4::2], sys.argv[5::2]):
+        if flag == "--set":
+            extra += ["--set", value]
     for name, (command, threads) in runs.items():
         run(command, deck, dirs[name], threads, extra)
     a, b = dirs[a_name], dirs[b_name]

@@ -31,6 +31,7 @@
 #include "pdimpact/solver/bond_model.hpp"
 #include "pdimpact/solver/boundary_conditions.hpp"
 #include "pdimpact/solver/force_term.hpp"
+#include "pdimpact/solver/interply_inertia.hpp"
 #include "pdimpact/solver/pmb_bond_force.hpp"
 #include "pdimpact/solver/viscous_step.hpp"
 
@@ -63,6 +64,9 @@ class Simulation {
 
   /// `pdimpact check`: derived values (counts, horizon, bond constants, time step, memory).
   void print_check(std::ostream& os) const;
+  /// The stable step of the bonds alone, without the contact spring and short-range stiffness,
+  /// for print_check (another estimate of the highest mode: a run does not need it).
+  void find_step_without_contact();
   /// What the deck asks for that is accepted but may not be meant (an adjusted spacing, ...).
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// Runs to the end, writing fields, histories and the summary; progress goes to `log`.
@@ -113,6 +117,8 @@ class Simulation {
   const RigidImpactor* impactor() const { return impactor_ ? &*impactor_ : nullptr; }
   /// The lamina rate term's split step, or nullptr without a rate term.
   const ViscousStep* viscous_step() const { return viscous_ ? &*viscous_ : nullptr; }
+  /// The interply inertia (Solver/Interply Inertia > 0), else null.
+  const InterplyInertia* interply_inertia() const { return inertia_ ? &*inertia_ : nullptr; }
   /// Energy the rate term has dissipated since t = 0 (0 without one) [J].
   double viscous_dissipation() const;
   /// What the lamina's bonds held when they broke and the cohesive law dissipated, all ranks [J]
@@ -169,6 +175,12 @@ class Simulation {
   /// as Silling-Askari counts them), by power iteration (driver/stable_step_estimate.cpp);
   /// infinite where a density or modulus is too extreme to compute with. Leaves y_ = x, f_ = 0.
   double highest_mode_rate_squared(double node_spring, double extra_per_volume);
+  /// The stable step: Highest Mode's or Silling-Askari's, with the interply inertia made for
+  /// the step it gives (a few estimates, each with the mass made for the step before).
+  void find_stable_step(const input::Section& solver, double contact_spring,
+                        double short_range_stiffness);
+  /// v += h M^-1 f, or h M*^-1 f with the interply inertia.
+  void kick(double h);
   /// Largest spring stiffness of a node on its bonds [N/m] (default contact stiffness).
   double node_stiffness() const;
   /// 1 for each free velocity component of the owned nodes, 0 where a condition holds it.
@@ -232,6 +244,13 @@ class Simulation {
   std::vector<std::int64_t> pmb_bond_rows_;
   std::int64_t global_pmb_bonds_ = 0;
   std::optional<ViscousStep> viscous_;  // its rate term, where a lamina has Rate Time > 0
+  // Solver/Interply Inertia > 0: the mass M + beta K_ip, and the accelerations M*^-1 f of the
+  // current forces (a_current_ false where f_ changed since).
+  std::optional<InterplyInertia> inertia_;
+  VectorField a_;
+  bool a_current_ = false;
+  double inertia_made_for_ = 0;  // the step its mass is made for [s]
+  int inertia_rounds_ = 0;       // the estimates with an added mass that found it
   // The bond models in force order (solver/bond_model.hpp), and for checkpoints each one's
   // dataset prefix, its local bonds' global rows (null: the partition's, made when needed) and
   // its global stored bond count.

@@ -12,6 +12,8 @@ void half_kick(const VectorField& v, const VectorField& force, const ScalarField
 /// u += dt v; y = x + u.
 void drift(const VectorField& u, const VectorField& y, const VectorField& x, const VectorField& v,
            double dt, int count);
+/// u += h w (a kick with accelerations w).
+void add_scaled(const VectorField& u, const VectorField& w, double h, int count);
 /// 1/2 sum rho V |v|^2 [J].
 double kinetic_energy(const VectorField& v, const ScalarField& density, const ScalarField& volume,
                       int count);
