@@ -89,6 +89,15 @@
     <!-- Near V50 the panel springs back for milliseconds with the projectile on it: a shot is
          a rebound once the projectile moves backwards. -->
     <Parameter name="Rebound At Reversal" type="bool" value="true"/>
+    <!-- The interply pairs' stiffness in the mass (alpha dt^2 K_ip, solver/interply_inertia.hpp):
+         the eight layers' through-thickness beat (8.7e6 1/s) no longer sets the step, which
+         grows from 2.08e-7 to 4.47e-7 s (contact sets it now): a shot in half the wall time.
+         0.5 is the least that frees the step (0.3 leaves it at 3.3e-7 s); the panel's lowest
+         through-thickness mode (1.7e6 1/s) runs 8.5 % slow, its bending at a 2 in wavelength
+         0.3 %. At 365 ft/s it moved the residual less than a 0.01 in offset of the impact
+         point does (perf/README.md "Interply inertia"). The V50 series in README (Results) ran
+         without it. -->
+    <Parameter name="Interply Inertia" type="double" value="0.5"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Snapshots" type="int" value="20"/>
