@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs or continues one of the paper panels' V50 series, as documented in its results directory.
-#   usage: scripts/paper_series.sh stringer_h3|stringer_ply_by_ply [RUN_DIR]
+#   usage: scripts/paper_series.sh flat_inertia|stringer_h3|stringer_ply_by_ply [RUN_DIR]
 # RUN_DIR (default ../runs/<series> beside the checkout) holds the running series: checkpoints,
 # snapshots. A fresh RUN_DIR is first seeded from docs/results/<series>_shots with the shots
 # already committed (scripts/series_results.py), so a series goes on where the last session's
@@ -9,8 +9,17 @@
 # Environment: THREADS (OpenMP threads, default 2), PDIMPACT (binary, default build/src/pdimpact).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-series=${1:?usage: $0 stringer_h3|stringer_ply_by_ply [RUN_DIR]}
+series=${1:?usage: $0 flat_inertia|stringer_h3|stringer_ply_by_ply [RUN_DIR]}
 case $series in
+  flat_inertia)
+    # The flat deck with its Interply Inertia (2026-12-25): 365 ft/s rebounded and 400 ft/s
+    # perforated in single runs; the bracket is bisected to 10 ft/s, then the ensemble as the
+    # lumped series (docs/results/flat_h3_shots) had it.
+    deck=xml/impact/flat_panel_paper.xml
+    settings=("Ballistic Limit/Velocities=365 400 ft/s" "Ballistic Limit/Tolerance=10 ft/s"
+              "Ballistic Limit/Ensemble Shots=8" "Ballistic Limit/Ensemble Spread=20 ft/s"
+              "Ballistic Limit/Impact Point Scatter=0.1 in" "Ballistic Limit/Obliquity Scatter=2 deg"
+              "Output/Checkpoint Interval=1000") ;;
   stringer_h3)
     deck=xml/impact/stringer_panel_paper.xml
     settings=("Ballistic Limit/Velocities=460 425 415 ft/s" "Ballistic Limit/Tolerance=10 ft/s"
@@ -25,7 +34,7 @@ case $series in
     deck=xml/impact/stringer_panel_ply_by_ply.xml
     settings=("Ballistic Limit/Velocities=440 420 ft/s" "Ballistic Limit/Tolerance=20 ft/s"
               "Output/Checkpoint Interval=1000") ;;
-  *) echo "error: unknown series '$series' (expected stringer_h3 or stringer_ply_by_ply)" >&2; exit 2 ;;
+  *) echo "error: unknown series '$series' (expected flat_inertia, stringer_h3 or stringer_ply_by_ply)" >&2; exit 2 ;;
 esac
 run=${2:-$root/../runs/$series}
 results=$root/docs/results/${series}_shots
