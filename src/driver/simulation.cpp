@@ -164,10 +164,9 @@ Simulation::Simulation(const input::Deck& deck)
                   "needs Stable Step = Highest Mode (Silling-Askari's bound does not know the "
                   "added mass)");
     }
-    VectorField every_free("pdimpact::every_component_free", n);
-    Kokkos::deep_copy(every_free, 1.0);
     try {
-      inertia_.emplace(*lamina_, properties_.density, nodes_.volume, every_free, interply_inertia);
+      inertia_.emplace(*lamina_, properties_.density, nodes_.volume, free_components(),
+                       interply_inertia);
     } catch (const std::invalid_argument& e) {
       solver.fail("Interply Inertia", e.what());
     }

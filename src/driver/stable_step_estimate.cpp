@@ -32,6 +32,13 @@ constexpr std::uint64_t kStartSeed = 0x5ab1e57e9ULL;
 constexpr int kInertiaRounds = 5;
 constexpr double kInertiaConverged = 0.02;
 
+/// 1 for every component of `count` nodes: the estimate holds none.
+VectorField every_component_free(int count) {
+  VectorField free("pdimpact::every_component_free", count);
+  Kokkos::deep_copy(free, 1.0);
+  return free;
+}
+
 double largest_component(const VectorField& u, int count) {
   double high = 0;
   Kokkos::parallel_reduce(
@@ -143,6 +150,7 @@ void Simulation::find_stable_step(const input::Section& solver, double contact_s
   // The added mass is made for the step before (first Silling-Askari's): each estimate's step
   // is stable with the mass it was found with, and lengthens the next; the last one's mass is
   // kept.
+  inertia_->set_free(every_component_free(nodes_.count));
   stable_dt_ = silling_askari_dt_;
   const double safety = solver.real("Safety Factor");
   for (int round = 1; round <= kInertiaRounds && std::isfinite(stable_dt_); ++round) {
@@ -161,11 +169,7 @@ void Simulation::find_step_without_contact() {
     return;
   }
   // The estimate holds no component; the run's held ones come back after it.
-  if (inertia_) {
-    VectorField every_free("pdimpact::every_component_free", nodes_.count);
-    Kokkos::deep_copy(every_free, 1.0);
-    inertia_->set_free(every_free);
-  }
+  if (inertia_) inertia_->set_free(every_component_free(nodes_.count));
   bond_stable_dt_ = 2 / std::sqrt(highest_mode_rate_squared(0, 0));
   if (inertia_) inertia_->set_free(free_components());
 }

@@ -50,7 +50,7 @@ class InterplyInertia {
   /// Per owned node its share of w . M* w (rho V |w_i|^2 and half of each of its links'
   /// beta kappa V_i V_j |w_i - w_j|^2), so that their sum is w . M* w.
   void mass_norm_terms(const VectorField& w, const ScalarField& out) const;
-  /// Which components are free (1) or held (0); the estimate of the stable step holds none.
+  /// Which components are free (1) or held (0); the estimates of the stable step hold none.
   void set_free(const VectorField& free) { free_ = free; }
   double beta() const { return beta_; }
   /// 1/2 v . (beta K_ip) v over this rank's columns [J]: the kinetic energy of the added mass.
