@@ -94,9 +94,11 @@
          grows from 2.08e-7 to 4.47e-7 s (contact sets it now): a shot in half the wall time.
          0.5 is the least that frees the step (0.3 leaves it at 3.3e-7 s); the panel's lowest
          through-thickness mode (1.7e6 1/s) runs 8.5 % slow, its bending at a 2 in wavelength
-         0.3 %. At 365 ft/s it moved the residual less than a 0.01 in offset of the impact
-         point does (perf/README.md "Interply inertia"). The V50 series in README (Results) ran
-         without it. -->
+         0.3 %. At 400 ft/s it moved the residual less than a 0.01 in offset of the impact
+         point does (0.14 against 0.20 m/s); near V50 it changes outcomes (365 ft/s rebounds
+         with it): the V50 in README (Results) is the lumped series'; the re-run with it
+         (docs/results/flat_inertia_shots) puts V50 provisionally near 363-365 ft/s
+         (perf/README.md "Interply inertia"). -->
     <Parameter name="Interply Inertia" type="double" value="0.5"/>
   </ParameterList>
   <ParameterList name="Output">
