@@ -144,7 +144,7 @@ void InterplyInertia::solve(const VectorField& f, const VectorField& a) const {
         const auto first = begin(c), last = begin(c + 1);
         for (int d = 0; d < 3; ++d) {
           // Forward sweep: a(i) holds the modified right-hand side, sweep the upper diagonal.
-          double below = 0, upper_before = 0, rhs_before = 0;  // link to the entry before
+          double upper_before = 0, rhs_before = 0;  // the entry before's, after elimination
           for (auto k = first; k < last; ++k) {
             const int i = order(k);
             const double w_below = k > first ? beta * weight(k) : 0.0;
@@ -152,7 +152,7 @@ void InterplyInertia::solve(const VectorField& f, const VectorField& a) const {
             const bool held = free(i, d) == 0;
             const double diag = held ? 1.0 : density(i) * volume(i) + w_below + w_above;
             const bool below_free = k > first && free(order(k - 1), d) != 0;
-            below = held || !below_free ? 0.0 : -w_below;
+            const double below = held || !below_free ? 0.0 : -w_below;
             const bool above_free = k + 1 < last && free(order(k + 1), d) != 0;
             const double upper = held || !above_free ? 0.0 : -w_above;
             const double rhs = held ? 0.0 : volume(i) * f(i, d);
