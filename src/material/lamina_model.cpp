@@ -535,7 +535,26 @@ LaminaModel build_lamina_model(const Nodes& nodes, const BondList& full,
   model.pair_bondline = to_device(across, "pdimpact::lamina_pair_bondline");
   model.owned = nodes.owned;
   model.global_id = nodes.global_id;
+  set_in_layer_groups(model);
   return model;
+}
+
+void set_in_layer_groups(LaminaModel& model) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.offsets);
+  const auto begin = Kokkos::create_mirror_view_and_copy(HostSpace(), model.interply_begin);
+  const auto neighbors = Kokkos::create_mirror_view_and_copy(HostSpace(), model.bonds.neighbors);
+  const int n = static_cast<int>(begin.extent(0));
+  std::vector<std::int64_t> group_offsets(n + 1, 0), first;
+  for (int i = 0; i < n; ++i) {
+    for (auto b = offsets(i); b < begin(i); ++b) {
+      const bool same = b > offsets(i) && neighbors(b) == neighbors(b - 1) && first.back() == b - 1;
+      if (!same) first.push_back(b);
+    }
+    group_offsets[i + 1] = static_cast<std::int64_t>(first.size());
+  }
+  first.push_back(offsets(n));
+  model.group_offsets = to_device(group_offsets, "pdimpact::lamina_group_offsets");
+  model.group_bond = to_device(first, "pdimpact::lamina_group_bond");
 }
 
 }  // namespace pdimpact

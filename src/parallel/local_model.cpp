@@ -126,6 +126,7 @@ LaminaModel local_lamina_model(const LaminaModel& model, const Partition& p,
   for_each_array(m, [&](const char*, auto& view, ArrayRows at, ArrayRole) {
     if (at == ArrayRows::Pair) view = take_rows(view, pair_of);
   });
+  set_in_layer_groups(m);
   return m;
 }
 

@@ -72,8 +72,8 @@ std::size_t bytes_of(const View& v) {
 }  // namespace
 
 std::size_t LaminaBondModel::node_bytes() const {
-  std::size_t bytes =
-      bytes_of(m_->bonds.offsets) + bytes_of(m_->interply_begin) + bytes_of(m_->interply_slot);
+  std::size_t bytes = bytes_of(m_->bonds.offsets) + bytes_of(m_->interply_begin) +
+                      bytes_of(m_->interply_slot) + bytes_of(m_->group_offsets);
   for_each_array(*m_, [&](const char*, const auto& view, ArrayRows rows, ArrayRole) {
     if (rows == ArrayRows::Node) bytes += bytes_of(view);
   });
@@ -82,7 +82,8 @@ std::size_t LaminaBondModel::node_bytes() const {
 
 std::size_t LaminaBondModel::bond_bytes() const {
   std::size_t bytes = bytes_of(m_->bonds.neighbors) + bytes_of(m_->bonds.inv_length) +
-                      bytes_of(m_->bonds.broken) + bytes_of(m_->interply_pair);
+                      bytes_of(m_->bonds.broken) + bytes_of(m_->interply_pair) +
+                      bytes_of(m_->group_bond);
   for_each_array(*m_, [&](const char*, const auto& view, ArrayRows rows, ArrayRole) {
     if (rows != ArrayRows::Node) bytes += bytes_of(view);
   });

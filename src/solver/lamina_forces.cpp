@@ -58,35 +58,78 @@ struct LaminaView {
     return m.hourglass(i) > 0 ? frame_gate(i) * m.hourglass(i) : 0.0;
   }
 
+  /// Group k of node i's in-layer neighbours (LaminaModel::group_offsets): its first stored
+  /// bond and the last (the same where the group holds one), and the weight of the last one
+  /// (0 where it is the first).
+  struct Group {
+    std::int64_t first, last;
+    double second;
+  };
+  KOKKOS_FORCEINLINE_FUNCTION Group group(std::int64_t k, std::int64_t mid) const {
+    const std::int64_t first = m.group_bond(k), next = m.group_bond(k + 1);
+    const std::int64_t last = (next < mid ? next : mid) - 1;
+    return Group{first, last, last > first ? 1.0 : 0.0};
+  }
+  /// How many of group g's bonds are intact (broken: 0 before this step's breaks; in pass 4,
+  /// after them).
+  KOKKOS_FORCEINLINE_FUNCTION static double intact_bonds(const Group& g, Flag first, Flag last) {
+    return (first == 0 ? 1.0 : 0.0) + g.second * (last == 0 ? 1.0 : 0.0);
+  }
+
+  /// The zero-energy-mode control's sums over node i's intact in-layer neighbours, weights
+  /// w = (intact bonds) V_j / |xi|, from which its fit follows once pass 1 has its normal n:
+  /// with z = n . Y - z0 (z0 = fit_reference(b, 0)), sum w P z = n . PY - Pz0 and sum w z Y =
+  /// YY n - z0Y, so one pass over the bonds serves the frame and the fit.
+  struct FitSums {
+    double PY[layer_fit::kTerms][3] = {};  // sum w P_k Y
+    double Pz0[layer_fit::kTerms] = {};    // sum w P_k z0
+    double YY[6] = {};                     // sum w Y Y^T: xx, xy, xz, yy, yz, zz
+    double z0Y[3] = {};                    // sum w z0 Y
+    double intact = 1;                     // 1 + the intact bonds: the fit factor's key
+  };
+
   /// Pass 1 for node i: theta_i, the dilatation's force scale 2 k_i theta_i / m_i, and where
   /// the node has interply bonds its layer frame from the in-layer gradient F = (sum Y (x) p w)(sum
   /// p (x) p w)^-1, p the bond in the layer's plane coordinates, w its frame weight, and the
-  /// frame's state (layer_frame.hpp).
+  /// frame's state (layer_frame.hpp); where its control is on (pass 1b) its fit. Each neighbour
+  /// once, weighted by its intact (and broken) bonds.
   KOKKOS_INLINE_FUNCTION void kinematics(int i) const {
-    const double* __restrict xp = x.data();
+    if (m.has_hourglass && m.hourglass(i) > 0) {
+      kinematics<true>(i);
+    } else {
+      kinematics<false>(i);
+      if (m.has_hourglass) {
+        for (int d = 0; d < 4; ++d) m.fit_normal_gradient(i, d) = 0;
+      }
+    }
+  }
+  template <bool with_fit>
+  KOKKOS_INLINE_FUNCTION void kinematics(int i) const {
     const double* __restrict yp = y.data();
     const double* __restrict pp = m.ply.data();
     const double* __restrict vol = volume.data();
     const double* __restrict inv_length = m.bonds.inv_length.data();
     const int* __restrict neighbors = m.bonds.neighbors.data();
     const Flag* __restrict broken = m.bonds.broken.data();
-    const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i),
-                       end = m.bonds.offsets(i + 1);
-    const double xi0 = xp[3 * i], xi1 = xp[3 * i + 1], xi2 = xp[3 * i + 2];
+    const std::int64_t mid = m.interply_begin(i), end = m.bonds.offsets(i + 1);
     const double pi0 = pp[2 * i], pi1 = pp[2 * i + 1];
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
+    const double inv_h = 1.0 / m.fit_length;
     double dil = 0, kxx = 0, kxy = 0, kyy = 0;
     double nx0 = 0, nx1 = 0, nx2 = 0, ny0 = 0, ny1 = 0, ny2 = 0;
     bool intact = true;
-    for (std::int64_t b = begin; b < mid; ++b) {
-      const std::size_t j = neighbors[b];
-      const double a0 = xp[3 * j] - xi0, a1 = xp[3 * j + 1] - xi1, a2 = xp[3 * j + 2] - xi2;
+    FitSums fit;
+    for (auto k = m.group_offsets(i); k < m.group_offsets(i + 1); ++k) {
+      const Group g = group(k, mid);
+      const std::size_t j = neighbors[g.first];
       const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
-      const double w = broken[b] ? 0.0 : vol[j];
-      const double wf = frame_weight(broken[b], vol[j]);
-      // |xi| (r - |xi|) = (xi . xi)(r / |xi| - 1): no division per bond.
-      dil += (a0 * a0 + a1 * a1 + a2 * a2) * (r * inv_length[b] - 1.0) * w;
+      const double il = inv_length[g.first], length = 1.0 / il;
+      const double whole = intact_bonds(g, broken[g.first], broken[g.last]);
+      const double w = whole * vol[j];
+      const double wf =
+          (whole + layer_frame::kBrokenBondWeight * (1.0 + g.second - whole)) * vol[j];
+      dil += length * (r - length) * w;
       const double p0 = pp[2 * j] - pi0, p1 = pp[2 * j + 1] - pi1;
       kxx += p0 * p0 * wf;
       kxy += p0 * p1 * wf;
@@ -97,7 +140,24 @@ struct LaminaView {
       ny0 += e0 * p1 * wf;
       ny1 += e1 * p1 * wf;
       ny2 += e2 * p1 * wf;
-      intact &= !broken[b];
+      intact &= whole == 1.0 + g.second;
+      if (with_fit) {
+        double P[layer_fit::kTerms];
+        layer_fit::basis(p0, p1, inv_h, P);
+        const double wz = w * il, z0 = m.fit_reference(g.first, 0), Y[3] = {e0, e1, e2};
+        for (int q = 0; q < layer_fit::kTerms; ++q) {
+          for (int d = 0; d < 3; ++d) fit.PY[q][d] += wz * P[q] * Y[d];
+          fit.Pz0[q] += wz * P[q] * z0;
+        }
+        fit.YY[0] += wz * e0 * e0;
+        fit.YY[1] += wz * e0 * e1;
+        fit.YY[2] += wz * e0 * e2;
+        fit.YY[3] += wz * e1 * e1;
+        fit.YY[4] += wz * e1 * e2;
+        fit.YY[5] += wz * e2 * e2;
+        for (int d = 0; d < 3; ++d) fit.z0Y[d] += wz * z0 * Y[d];
+        fit.intact += whole;
+      }
     }
     const double mi = m.weighted_volume(i);
     const double theta = mi > 0 ? 2.0 * dil / mi : 0.0;
@@ -122,6 +182,7 @@ struct LaminaView {
     m.layer(i, layer_frame::kGate) =
         folded ? 0.0 : (defined ? layer_frame::gate(layer_frame::quality(rec), slope) : 1.0);
     m.layer(i, layer_frame::kGateSlope) = slope;
+    if (with_fit) quadratic_fit(i, fit);
   }
 
   /// The basis P(p) of node i's in-layer bond to j (layer_fit.hpp), and its deformed vector Y.
@@ -162,53 +223,39 @@ struct LaminaView {
     return layer_frame::dot3(n, Y) - m.fit_reference(b, 0);
   }
 
-  /// Pass 1b for node i (zero-energy-mode control, after its frame): the quadratic fit a of
-  /// the transverse components n_i . Y of its intact in-layer bonds, weights V_j / |xi|
-  /// (layer_fit.hpp), into m.fit, and its energy's dE/dn_i = V_i c_i sum w r Y into
-  /// m.fit_normal_gradient, in one pass over the bonds (sum w r Y = sum w z Y - sum_k a_k
-  /// sum w P_k Y). Broken means broken before this step, as for the frames: pass 3 breaks
-  /// bonds after the fit. The moments' factor is kept (fit_factor) while the intact set is.
-  KOKKOS_INLINE_FUNCTION void quadratic_fit(int i) const {
+  /// Pass 1b for node i (zero-energy-mode control, after its frame, from pass 1's sums): the
+  /// quadratic fit a of the transverse components n_i . Y - z0 of its intact in-layer bonds,
+  /// weights V_j / |xi| (layer_fit.hpp), into m.fit, and its energy's dE/dn_i = V_i c_i sum w r
+  /// Y into m.fit_normal_gradient (sum w r Y = sum w z Y - sum_k a_k sum w P_k Y). Broken means
+  /// broken before this step, as for the frames: pass 3 breaks bonds after the fit. The
+  /// moments' factor is kept (fit_factor) while the intact set is.
+  KOKKOS_INLINE_FUNCTION void quadratic_fit(int i, const FitSums& sums) const {
     double slope;
-    const double gate = m.hourglass(i) > 0 ? frame_gate(i, slope) : 0.0;
-    if (!(gate > 0)) {  // no control, or its frame folded: no derivatives either
+    const double gate = frame_gate(i, slope);
+    if (!(gate > 0)) {  // its frame folded: no control, no derivatives
       for (int d = 0; d < 4; ++d) m.fit_normal_gradient(i, d) = 0;
       return;
     }
-    double intact = 1;  // 1 + the intact bonds: the key of the cached factor
-    for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) intact += !m.bonds.broken(b);
     double* cache = &m.fit_factor(i, 0);
-    const bool refactor = cache[kFitCount] != intact;
-    double n[3], M[layer_fit::kMoments] = {}, q[layer_fit::kTerms] = {}, a[layer_fit::kTerms];
-    double zy[3] = {0, 0, 0}, py[layer_fit::kTerms][3] = {};
-    layer_normal(i, n);
-    for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
-      next = neighbour_end(i, b);
-      const double count = counting_bonds(b, next, false);
-      if (count == 0) continue;
-      const int j = m.bonds.neighbors(b);
-      double P[layer_fit::kTerms], Y[3];
-      fit_terms(i, j, P, Y);
-      const double w = count * volume(j) * m.bonds.inv_length(b), z = transverse(b, n, Y);
-      if (refactor)
-        layer_fit::accumulate(w, P, z, M, q);
-      else
-        layer_fit::accumulate_data(w, P, z, q);
-      for (int d = 0; d < 3; ++d) {
-        zy[d] += w * z * Y[d];
-        for (int k = 0; k < layer_fit::kTerms; ++k) py[k][d] += w * P[k] * Y[d];
-      }
-    }
-    if (refactor) {
+    if (cache[kFitCount] != sums.intact) {
+      double M[layer_fit::kMoments] = {};
+      fit_moments(i, M);
       cache[kFitTrace] = layer_fit::factor(M);
       for (int k = 0; k < layer_fit::kMoments; ++k) cache[k] = M[k];
-      cache[kFitCount] = intact;
+      cache[kFitCount] = sums.intact;
     }
+    double n[3], q[layer_fit::kTerms], a[layer_fit::kTerms];
+    layer_normal(i, n);
+    for (int k = 0; k < layer_fit::kTerms; ++k)
+      q[k] = layer_frame::dot3(n, sums.PY[k]) - sums.Pz0[k];
     layer_fit::solve(cache, cache[kFitTrace], q, &m.reference_fit(i, 0), a);
+    const double zY[3] = {sums.YY[0] * n[0] + sums.YY[1] * n[1] + sums.YY[2] * n[2] - sums.z0Y[0],
+                          sums.YY[1] * n[0] + sums.YY[3] * n[1] + sums.YY[4] * n[2] - sums.z0Y[1],
+                          sums.YY[2] * n[0] + sums.YY[4] * n[1] + sums.YY[5] * n[2] - sums.z0Y[2]};
     const double scale = volume(i) * gate * m.hourglass(i);
     for (int d = 0; d < 3; ++d) {
-      double g = zy[d];
-      for (int k = 0; k < layer_fit::kTerms; ++k) g -= a[k] * py[k][d];
+      double g = zY[d];
+      for (int k = 0; k < layer_fit::kTerms; ++k) g -= a[k] * sums.PY[k][d];
       m.fit_normal_gradient(i, d) = scale * g;
     }
     for (int k = 0; k < layer_fit::kTerms; ++k) m.fit(i, k) = a[k];
@@ -216,34 +263,18 @@ struct LaminaView {
     m.fit_normal_gradient(i, 3) =
         slope != 0 ? volume(i) * 0.5 * m.hourglass(i) * control_sum(i, false) * slope : 0.0;
   }
-
-  /// Pass 3b for node i (zero-energy-mode control), added to `force`: sum over its intact
-  /// in-layer bonds of (V_j / |xi|) (c_i r_ij n_i - c_j r_ji n_j), r_ij = n_i . Y - a_i . P(p)
-  /// from its fit and r_ji = -n_j . Y - a_j . P(-p) from j's (layer_fit.hpp; the frame forces
-  /// of dE/dn come with the interply shear's). Bonds pass 3 has just marked kBreaking were in
-  /// this step's fits and still count.
-  KOKKOS_INLINE_FUNCTION void hourglass_forces(int i, const VectorField& force) const {
-    const double ci = control_modulus(i);
-    double ni[3], f[3] = {0, 0, 0};
-    layer_normal(i, ni);
+  /// The moments M = sum w P P^T of node i's fit over its intact in-layer bonds (w = V_j /
+  /// |xi| each), for its factor: remade only when a bond has broken.
+  KOKKOS_INLINE_FUNCTION void fit_moments(int i, double M[layer_fit::kMoments]) const {
     for (auto b = m.bonds.offsets(i), next = b; b < m.interply_begin(i); b = next) {
       next = neighbour_end(i, b);
-      const double count = counting_bonds(b, next, true);
+      const double count = counting_bonds(b, next, false);
       if (count == 0) continue;
       const int j = m.bonds.neighbors(b);
-      double P[layer_fit::kTerms], Y[3], nj[3];
+      double P[layer_fit::kTerms], Y[3];
       fit_terms(i, j, P, Y);
-      layer_normal(j, nj);
-      const double r_ij = layer_fit::residual(&m.fit(i, 0), P, transverse(b, ni, Y));
-      P[0] = -P[0];  // P(-p): the linear terms change sign
-      P[1] = -P[1];
-      const double r_ji =
-          layer_fit::residual(&m.fit(j, 0), P, -layer_frame::dot3(nj, Y) - m.fit_reference(b, 1));
-      const double w = count * volume(j) * m.bonds.inv_length(b), a = w * ci * r_ij,
-                   c = w * control_modulus(j) * r_ji;
-      for (int d = 0; d < 3; ++d) f[d] += a * ni[d] - c * nj[d];
+      layer_fit::accumulate_moments(count * volume(j) * m.bonds.inv_length(b), P, M);
     }
-    for (int d = 0; d < 3; ++d) force(i, d) += f[d];
   }
 
   /// The control's energy density of node i [J/m^3]: c_i phi_i / 2 (sum w r^2 + lambda |a -
@@ -658,13 +689,16 @@ struct LaminaView {
     for (int k = 0; k < 6; ++k) m.frame_stress(i, k) = q[k] / vi;
   }
 
-  /// Pass 3 for node i, in-layer bonds, added to `force`: with A = 2 k theta / m,
-  /// |xi| / r = 1 / (1 + eps) and s = eps / eps_0 for matrix bonds in tension (else 0), the
-  /// bond force density [c eps / (1 + s) + |xi| (A_i + A_j)] e V_j / r takes one
-  /// division per bond. With frames, each bond also carries the frame force
-  /// (Q_i / V_i + Q_j / V_j) p w (w its frame weight) of the interply shear energy's
-  /// dependence on F.
-  template <bool with_frames>
+  /// Pass 3 for node i, in-layer bonds, each neighbour once, added to `force`: with A = 2 k
+  /// theta / m, |xi| / r = 1 / (1 + eps) and s = eps / eps_0 for matrix bonds in tension (else
+  /// 0), each bond's force density [c eps / (1 + s) + |xi| (A_i + A_j)] e V_j / r, one division
+  /// a neighbour. With frames, each bond also carries the frame force (Q_i / V_i + Q_j / V_j) p
+  /// w (w its frame weight) of the interply shear energy's dependence on F. With the
+  /// zero-energy-mode control (pass 3b, layer_fit.hpp), each bond intact before this step adds
+  /// (V_j / |xi|) (c_i r_ij n_i - c_j r_ji n_j), r_ij = n_i . Y - z0 - a_i . P(p) from i's fit
+  /// and r_ji = -n_j . Y - z0' - a_j . P(-p) from j's (the frame forces of dE/dn come with the
+  /// interply shear's): the bonds pass 3 breaks were in this step's fits.
+  template <bool with_frames, bool with_control>
   KOKKOS_INLINE_FUNCTION void in_layer_forces(int i, const VectorField& force) const {
     const double* __restrict pp = m.ply.data();
     const double* __restrict yp = y.data();
@@ -675,46 +709,83 @@ struct LaminaView {
     const double* __restrict limit_c = m.limit_compression.data();
     const double* __restrict dterm = m.dilatation_term.data();
     const double* __restrict qp = m.frame_stress.data();
+    const double* __restrict layer = m.layer.data();
+    const double* __restrict fits = with_control ? m.fit.data() : nullptr;
+    const double* __restrict control = m.hourglass.data();
     const Flag* __restrict family = m.family.data();
     const int* __restrict neighbors = m.bonds.neighbors.data();
     Flag* __restrict broken = m.bonds.broken.data();
-    const std::int64_t begin = m.bonds.offsets(i), mid = m.interply_begin(i);
+    constexpr int kRecord = layer_frame::kGateSlope + 1;  // a row of m.layer
+    constexpr int kFit = layer_fit::kTerms;
+    constexpr double kBroken = layer_frame::kBrokenBondWeight;
+    const std::int64_t mid = m.interply_begin(i);
     const double yi0 = yp[3 * i], yi1 = yp[3 * i + 1], yi2 = yp[3 * i + 2];
     const double pi0 = pp[2 * i], pi1 = pp[2 * i + 1];
-    const double ai = dterm[i], inv_e0 = 1.0 / m.softening(i);
-    double qi[6];
+    const double ai = dterm[i], inv_e0 = 1.0 / m.softening(i), inv_h = 1.0 / m.fit_length;
+    double qi[6], ni[3] = {0, 0, 0}, fi[kFit] = {};
     for (int k = 0; k < 6; ++k) qi[k] = with_frames ? qp[6 * i + k] : 0.0;
+    const double ci = with_control ? control_modulus(i) : 0.0;
+    if (with_control) {
+      layer_normal(i, ni);
+      for (int k = 0; k < kFit; ++k) fi[k] = fits[kFit * i + k];
+    }
     double f0 = 0, f1 = 0, f2 = 0;
     PDIMPACT_SIMD8_SUM(f0, f1, f2)
-    for (std::int64_t b = begin; b < mid; ++b) {
-      const std::size_t j = neighbors[b];
+    for (auto k = m.group_offsets(i); k < m.group_offsets(i + 1); ++k) {
+      const Group g = group(k, mid);
+      const std::size_t j = neighbors[g.first];
       const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
-      const double il = inv_length[b];
+      const double il = inv_length[g.first];
       const double eps = r * il - 1.0;
-      // Irreversible failure; both copies of the bond see the same strain and limits.
-      const bool was_broken = broken[b];
-      const bool alive = !was_broken & (eps <= limit_t[b]) & (eps >= limit_c[b]) & (r > 0);
-      if (!alive & !was_broken) broken[b] = kBreaking;
-      const double soft = (family[b] == kMatrixBond) & (eps > 0) ? eps * inv_e0 : 0.0;
-      const double stress = micro[b] * eps * il + (ai + dterm[j]) * (1.0 + soft);
-      const double scale = alive ? vol[j] * stress / ((1.0 + eps) * (1.0 + soft)) : 0.0;
+      // Irreversible failure; both copies of a bond see the same strain and limits.
+      const Flag was0 = broken[g.first], was1 = broken[g.last];
+      const bool alive0 = !was0 & (eps <= limit_t[g.first]) & (eps >= limit_c[g.first]) & (r > 0);
+      const bool alive1 = !was1 & (eps <= limit_t[g.last]) & (eps >= limit_c[g.last]) & (r > 0);
+      if (!alive0 & !was0) broken[g.first] = kBreaking;
+      if (!alive1 & !was1) broken[g.last] = kBreaking;
+      const double aij = ai + dterm[j];
+      const double s0 = (family[g.first] == kMatrixBond) & (eps > 0) ? eps * inv_e0 : 0.0;
+      const double s1 = (family[g.last] == kMatrixBond) & (eps > 0) ? eps * inv_e0 : 0.0;
+      // The two bonds' stresses over the common denominator (1 + eps)(1 + s0)(1 + s1).
+      const double t0 = alive0 ? (micro[g.first] * eps * il + aij * (1.0 + s0)) * (1.0 + s1) : 0.0;
+      const double t1 =
+          alive1 ? g.second * (micro[g.last] * eps * il + aij * (1.0 + s1)) * (1.0 + s0) : 0.0;
+      const double scale = vol[j] * (t0 + t1) / ((1.0 + eps) * (1.0 + s0) * (1.0 + s1));
       f0 += scale * e0;
       f1 += scale * e1;
       f2 += scale * e2;
+      const double a0 = pp[2 * j] - pi0, a1 = pp[2 * j + 1] - pi1;
       if (with_frames) {
         // The weights pass 1 gave the frame (this step's breakage follows the frame).
-        const double a0 = pp[2 * j] - pi0, a1 = pp[2 * j + 1] - pi1;
-        const double w = frame_weight(was_broken, vol[j]);
+        const double w = ((was0 ? kBroken : 1.0) + g.second * (was1 ? kBroken : 1.0)) * vol[j];
         f0 += w * ((qi[0] + qp[6 * j]) * a0 + (qi[1] + qp[6 * j + 1]) * a1);
         f1 += w * ((qi[2] + qp[6 * j + 2]) * a0 + (qi[3] + qp[6 * j + 3]) * a1);
         f2 += w * ((qi[4] + qp[6 * j + 4]) * a0 + (qi[5] + qp[6 * j + 5]) * a1);
+      }
+      if (with_control) {
+        double P[kFit];
+        layer_fit::basis(a0, a1, inv_h, P);
+        const double* nj = layer + kRecord * j + layer_frame::kN;
+        const double* fj = fits + kFit * j;
+        double r_ij = ni[0] * e0 + ni[1] * e1 + ni[2] * e2 - m.fit_reference(g.first, 0);
+        double r_ji = -(nj[0] * e0 + nj[1] * e1 + nj[2] * e2) - m.fit_reference(g.first, 1);
+        for (int q = 0; q < kFit; ++q) {
+          r_ij -= fi[q] * P[q];
+          r_ji -= fj[q] * (q < 2 ? -P[q] : P[q]);  // P(-p): the linear terms change sign
+        }
+        const double cj =
+            control[j] > 0 ? layer[kRecord * j + layer_frame::kGate] * control[j] : 0.0;
+        const double w = ((was0 ? 0.0 : 1.0) + g.second * (was1 ? 0.0 : 1.0)) * vol[j] * il;
+        const double a = w * ci * r_ij, c = w * cj * r_ji;
+        f0 += a * ni[0] - c * nj[0];
+        f1 += a * ni[1] - c * nj[1];
+        f2 += a * ni[2] - c * nj[2];
       }
     }
     force(i, 0) += f0;
     force(i, 1) += f1;
     force(i, 2) += f2;
-    if (m.has_hourglass) hourglass_forces(i, force);
     account_breakage(i);
   }
 
@@ -772,7 +843,6 @@ struct LaminaView {
     if (m.interply_begin(i) != m.bonds.offsets(i + 1)) {  // only nodes with pairs have frames
       const double before = hourglass_energy(i, true);
       kinematics(i);
-      if (m.has_hourglass) quadratic_fit(i);
       m.breakage_energy(i) += volume(i) * (before - hourglass_energy(i));
     }
     for (auto b = m.bonds.offsets(i); b < m.interply_begin(i); ++b) {
@@ -848,18 +918,9 @@ struct LaminaView {
 
 /// Pass 1 (and 1b where the zero-energy-mode control is on) for the first `count` nodes.
 void kinematics(const LaminaView& v, int count) {
-  // The fit needs only the node's own frame: one kernel, while the node's bonds are in cache.
-  if (v.m.has_hourglass) {
-    Kokkos::parallel_for(
-        "pdimpact::lamina_kinematics_and_fit", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
-          v.kinematics(i);
-          v.quadratic_fit(i);
-        });
-  } else {
-    Kokkos::parallel_for(
-        "pdimpact::lamina_kinematics", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.kinematics(i); });
-  }
+  Kokkos::parallel_for(
+      "pdimpact::lamina_kinematics", NodeRange(0, count),
+      KOKKOS_LAMBDA(int i) { v.kinematics(i); });
 }
 
 /// Pass 4 (after pass 3's breaks): what the breaks released through the frames and the fits
@@ -946,11 +1007,8 @@ void fetch_partner_residuals(const LaminaModel& m, int owned, const Halo& halo,
 /// The zero-energy-mode control's reference state (layer_fit.hpp): the fit of each node's
 /// reference bonds (fit_reference and reference_fit still zero) becomes its reference_fit,
 /// then each bond's residual and its partner copy's (from the owner where the partner is a
-/// ghost). Set-up only, with pass 1 current.
+/// ghost). Set-up only, with pass 1 (and so the fit) current on the reference positions.
 void set_fit_reference(const LaminaView& v, int count, const Halo& halo) {
-  Kokkos::parallel_for(
-      "pdimpact::lamina_quadratic_fit", NodeRange(0, count),
-      KOKKOS_LAMBDA(int i) { v.quadratic_fit(i); });
   const LaminaModel& m = v.m;
   Kokkos::parallel_for(
       "pdimpact::lamina_fit_reference", NodeRange(0, count), KOKKOS_LAMBDA(int i) {
@@ -999,15 +1057,19 @@ void compute_lamina_forces(const LaminaModel& model, const VectorField& x, const
   Kokkos::parallel_for(
       "pdimpact::lamina_interply_forces", NodeRange(0, count),
       KOKKOS_LAMBDA(int i) { v.interply_forces(i, force); });
-  if (model.has_interply) {
-    halo.exchange(model.frame_stress);
+  if (model.has_interply) halo.exchange(model.frame_stress);
+  if (model.has_hourglass) {  // (the control needs frames: it implies interply bonds)
     Kokkos::parallel_for(
         "pdimpact::lamina_in_layer_forces", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.in_layer_forces<true>(i, force); });
+        KOKKOS_LAMBDA(int i) { v.in_layer_forces<true, true>(i, force); });
+  } else if (model.has_interply) {
+    Kokkos::parallel_for(
+        "pdimpact::lamina_in_layer_forces", NodeRange(0, count),
+        KOKKOS_LAMBDA(int i) { v.in_layer_forces<true, false>(i, force); });
   } else {
     Kokkos::parallel_for(
         "pdimpact::lamina_in_layer_forces", NodeRange(0, count),
-        KOKKOS_LAMBDA(int i) { v.in_layer_forces<false>(i, force); });
+        KOKKOS_LAMBDA(int i) { v.in_layer_forces<false, false>(i, force); });
   }
   account_refit(v, count, halo);
 }

@@ -24,8 +24,14 @@ enum BondFamily : std::uint8_t { kFiberBond = 1, kMatrixBond = 2, kInterplyBond 
 struct LaminaModel {
   BondList bonds;  // the model's families only; each node's in-layer bonds first, then interply
   OffsetField interply_begin;  // per node: index of its first interply bond
-  FlagField family;            // per bond: BondFamily
-  ScalarField micromodulus;    // per bond: C_f, C_m(phi), or c_n (mean of the two ends)
+  // Each node's in-layer neighbours (set_in_layer_groups): group k of node i, k in
+  // [group_offsets(i), group_offsets(i + 1)), holds the stored bonds [group_bond(k),
+  // min(group_bond(k + 1), interply_begin(i))), one or two, to one neighbour: a homogeneously
+  // smeared layer stores a fibre and a matrix bond to each with the same reference data, and
+  // the kernels measure the neighbour once. group_bond ends with the bond count.
+  OffsetField group_offsets, group_bond;
+  FlagField family;          // per bond: BondFamily
+  ScalarField micromodulus;  // per bond: C_f, C_m(phi), or c_n (mean of the two ends)
   // Per bond failure limits: fibre e_ft0 / e_fc0; matrix e_mt0 / e_mc0 for bonds across the
   // fibre, +-e_ms0/2 for bonds at 45 degrees (they see half the engineering shear strain);
   // interply: the cohesive law's onset strain eps_n0 = N A / (c V_i V_j) and onset shear
@@ -121,7 +127,8 @@ enum class ArrayRole { Constant, State, Tally, Scratch };
 /// Calls f(name, view, rows, role) for every per-node, per-bond and per-pair array of the model
 /// (LaminaModel or const LaminaModel), except its bond list (a BondList of its own) and the
 /// index arrays that locate the interply bonds' pairs (interply_begin, interply_slot,
-/// interply_pair: cutting the model to a rank renumbers them). This is the one list of the
+/// interply_pair: cutting the model to a rank renumbers them) and the in-layer groups
+/// (group_offsets, group_bond: set_in_layer_groups remakes them). This is the one list of the
 /// arrays: distribution to ranks (parallel/local_model.hpp), checkpoints and the byte counts
 /// follow from it, so a new array is declared here and nowhere else.
 template <class Model, class F>
@@ -162,6 +169,9 @@ void for_each_array(Model& m, F&& f) {
   f("pair_bondline", m.pair_bondline, R::Pair, A::Constant);
 }
 
+/// Groups the in-layer bonds of each node by neighbour (LaminaModel::group_offsets): adjacent
+/// bonds to one neighbour, two at most a group. For a model built or cut to a rank.
+void set_in_layer_groups(LaminaModel& model);
 /// Per-node density, a stiffness scale (the matrix micromodulus, for short-range forces) and no
 /// PMB critical stretch, for the solver parts shared with PMB (0 density and stiffness at the
 /// nodes of PMB regions: merge_pmb_properties fills them).

@@ -25,7 +25,10 @@
 //      change alters its control energy and its pairs' shear energy at fixed positions; that
 //      drop joins the breakage energy (without it a panel's balance drifted by 3-4 % of the
 //      impact energy: flat panel, README "Results").
-// Every pass sums each node's own bonds in list order: thread-count independent.
+// Passes 1 and 3 visit each in-layer neighbour once (a homogeneously smeared layer stores two
+// bonds to each: LaminaModel::group_offsets), pass 1 with the fit's sums (pass 1b), pass 3 with
+// the control's forces (pass 3b). Every pass sums each node's own bonds in list order:
+// thread-count independent.
 #include "pdimpact/core/types.hpp"
 #include "pdimpact/material/lamina_model.hpp"
 #include "pdimpact/parallel/halo.hpp"

@@ -54,20 +54,13 @@ KOKKOS_INLINE_FUNCTION constexpr int packed(int r, int c) {
   return r * (r + 1) / 2 + c;
 }
 
-/// Accumulates one bond (weight w, basis P, transverse component z) into M and q = sum w z P.
-KOKKOS_INLINE_FUNCTION void accumulate(double w, const double P[kTerms], double z,
-                                       double M[kMoments], double q[kTerms]) {
+/// Accumulates one bond (weight w, basis P) into the moments M = sum w P P^T.
+KOKKOS_INLINE_FUNCTION void accumulate_moments(double w, const double P[kTerms],
+                                               double M[kMoments]) {
   for (int r = 0; r < kTerms; ++r) {
     const double wp = w * P[r];
     for (int c = 0; c <= r; ++c) M[packed(r, c)] += wp * P[c];
-    q[r] += z * wp;
   }
-}
-
-/// Accumulates one bond's data into q only (the moments M held from an earlier step).
-KOKKOS_INLINE_FUNCTION void accumulate_data(double w, const double P[kTerms], double z,
-                                            double q[kTerms]) {
-  for (int r = 0; r < kTerms; ++r) q[r] += z * (w * P[r]);
 }
 
 /// M + lambda I = L L^T in place (Cholesky, packed, the diagonal stored as 1 / L_rr so that
