@@ -46,6 +46,11 @@ input::SchemaPtr ballistic_limit_schema() {
                "After the bisection (or the listed speeds): this many perturbed shots at speeds "
                "spread evenly over V50 +- Ensemble Spread (V50 the middle of the bracket)",
                "0", at_least(0))
+      .text("Added Velocities",
+            "After the ensemble: perturbed shots (each its own seed, as the ensemble's) at these "
+            "speeds, e.g. '350 355 ft/s' (one unit last): where the ensemble came out off V50, "
+            "add them and run again with --resume; the earlier shots are kept",
+            "")
       .quantity("Ensemble Spread", kVelocity,
                 "Half the range of the ensemble's speeds; by default 2 x Tolerance", "", positive())
       .integer("Seed",
@@ -72,17 +77,24 @@ input::SchemaPtr ballistic_limit_schema() {
 
 namespace {
 
-std::vector<double> listed_velocities(const input::Section& s) {
-  std::istringstream in(s.text("Velocities"));
+/// The speeds of a list parameter (Velocities, Added Velocities): numbers and one unit.
+std::vector<double> listed_velocities(const input::Section& s,
+                                      const std::string& name = "Velocities") {
+  std::istringstream in(s.text(name));
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
   if (words.empty()) return {};
-  if (words.size() < 2) s.fail("Velocities", "expected speeds and one unit, e.g. '300 350 ft/s'");
+  if (words.size() < 2) s.fail(name, "expected speeds and one unit, e.g. '300 350 ft/s'");
+  std::vector<double> speeds;
   try {
-    return units::parse(s.text("Velocities"), units::kVelocity, static_cast<int>(words.size()) - 1);
+    speeds = units::parse(s.text(name), units::kVelocity, static_cast<int>(words.size()) - 1);
   } catch (const std::exception& e) {
-    s.fail("Velocities", e.what());
+    s.fail(name, e.what());
   }
+  for (double v : speeds) {
+    if (!(v > 0)) s.fail(name, "expected positive speeds");
+  }
+  return speeds;
 }
 
 /// What a series that did not bracket V50 needs next, from the speeds it shot (m/s and ft/s).
@@ -108,6 +120,7 @@ std::string bracket_advice(const BallisticLimit& r) {
 }  // namespace
 
 void check_ballistic_limit_settings(const input::Section& settings) {
+  listed_velocities(settings, "Added Velocities");
   if (!listed_velocities(settings).empty()) return;
   if (!settings.has("Lower Velocity") || !settings.has("Upper Velocity")) {
     settings.fail("Lower Velocity", "give Lower and Upper Velocity, or Velocities");
@@ -482,8 +495,11 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
   const double speed0 = std::sqrt(v0[0] * v0[0] + v0[1] * v0[1] + v0[2] * v0[2]);
   if (!(speed0 > 0)) impactor.fail("Velocity", "must be non-zero: it sets the direction");
   const int ensemble = settings.integer("Ensemble Shots");
-  if (groups > 1 && ensemble == 0) {
-    settings.fail("Ensemble Shots", "--groups runs ensemble shots at once: give Ensemble Shots");
+  const std::vector<double> added = listed_velocities(settings, "Added Velocities");
+  const int perturbed = ensemble + static_cast<int>(added.size());
+  if (groups > 1 && perturbed == 0) {
+    settings.fail("Ensemble Shots",
+                  "--groups runs ensemble (and added) shots at once: give Ensemble Shots");
   }
   if (groups > comm::world_size()) {
     throw InputError("--groups " + std::to_string(groups) + " needs at least as many MPI ranks (" +
@@ -589,12 +605,13 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
     }
   }
 
-  // The ensemble: speeds fixed in advance, so that groups can run them in any order.
-  if (ensemble > 0 && stopped) {
-    log << "== ensemble: not planned yet (" << ensemble << " shots, --report)" << std::endl;
-    r.not_run += ensemble;
-  } else if (ensemble > 0) {
-    if (!r.bracketed) {
+  // The ensemble, then the added shots: speeds fixed in advance, so that groups can run them
+  // in any order.
+  if (perturbed > 0 && stopped) {
+    log << "== ensemble: not planned yet (" << perturbed << " shots, --report)" << std::endl;
+    r.not_run += perturbed;
+  } else if (perturbed > 0) {
+    if (ensemble > 0 && !r.bracketed) {
       settings.fail("Ensemble Shots",
                     "the nominal shots do not bracket the ballistic limit, so "
                     "there is no V50 to centre the ensemble on; " +
@@ -605,23 +622,30 @@ BallisticLimit run_ballistic_limit(const input::Deck& deck, const std::string& d
                               : 2 * tolerance;
     const auto seed = static_cast<std::uint64_t>(settings.integer("Seed"));
     const std::size_t first = r.shots.size();
-    std::vector<Shot> planned(ensemble);
-    for (int k = 0; k < ensemble; ++k) {
+    std::vector<Shot> planned(perturbed);
+    for (int k = 0; k < perturbed; ++k) {
       Shot& s = planned[k];
       s.impact_velocity =
-          r.bracket_v50 + (ensemble > 1 ? spread * (2.0 * k / (ensemble - 1) - 1) : 0.0);
+          k >= ensemble
+              ? added[k - ensemble]
+              : r.bracket_v50 + (ensemble > 1 ? spread * (2.0 * k / (ensemble - 1) - 1) : 0.0);
       s.directory = shot_name(first + k + 1);
       s.seed = static_cast<std::int64_t>(random::key(seed, kSeedStream, first + k + 1) >> 34) + 1;
     }
-    log << "== ensemble: " << ensemble << " shots from " << planned.front().impact_velocity
-        << " to " << planned.back().impact_velocity << " m/s"
-        << (groups > 1 ? ", " + std::to_string(groups) + " groups of ranks at once" : "")
+    if (ensemble > 0) {
+      log << "== ensemble: " << ensemble << " shots from " << planned.front().impact_velocity
+          << " to " << planned[ensemble - 1].impact_velocity << " m/s";
+    } else {
+      log << "== no ensemble";
+    }
+    if (!added.empty()) log << ", then " << added.size() << " added";
+    log << (groups > 1 ? ", " + std::to_string(groups) + " groups of ranks at once" : "")
         << std::endl;
     {
       comm::GroupScope scope(groups);
       std::ostream quiet(nullptr);
       std::ostream& out = comm::world_rank() == 0 ? log : quiet;
-      for (int k = 0; k < ensemble; ++k) {
+      for (int k = 0; k < perturbed; ++k) {
         if (k % groups != scope.group()) continue;
         Shot& s = planned[k];
         const std::string own = directory + "/" + s.directory + "/shot.csv";

@@ -17,6 +17,8 @@
 - a series stopped part way (the last two ensemble shots not run): --report runs no shot and
   writes v50.txt from the finished ones (their bracket, shots_not_run 2), and --resume after it
   runs the two and ends as the whole series; --report where no series ran is refused;
+- a finished series resumed with Added Velocities runs only the added shot, with its own seed,
+  keeps the earlier rows and counts it; a list without its unit is refused;
 - a kill in the middle of a shot after its checkpoint (Output/Checkpoint Interval): --resume
   continues that shot from its checkpoint, and the series, the shot's history and snapshots are
   those of a series that never stopped; another shot's checkpoint in its place is refused with a
@@ -147,6 +149,38 @@ def reports_a_series_stopped_part_way(exe, deck, work, env):
           f"{nominal - 1} shots, the ensemble not planned; refused where no series ran")
 
 
+def adds_shots_to_a_finished_series(exe, deck, work, env):
+    """A finished series resumed with Added Velocities: every earlier shot comes from the table
+    (none runs again), the added one runs as the next shot with its own seed and perturbation,
+    and the estimates count it."""
+    first, more = os.path.join(work, "first"), os.path.join(work, "added")
+    shutil.copytree(first, more)
+    rows = table(more)
+    before = key_values(os.path.join(more, "v50.txt"))
+    speed = float(before["v50_m_s"])
+    log = series([exe], deck, more, env,
+                 ["--resume", "--set", f"Ballistic Limit/Added Velocities={speed!r} m/s"])
+    assert log.count("from shots.csv") == len(rows), log
+    assert "then 1 added" in log, log
+    grown = table(more)
+    assert without_wall_time(grown[:-1]) == without_wall_time(rows), "earlier shots changed"
+    new = grown[-1]
+    assert new["directory"] == f"shot_{len(rows) + 1:02d}", new
+    assert math.isclose(float(new["impact_velocity_m_s"]), speed, rel_tol=1e-9), new
+    assert int(new["seed"]) > 0 and new["seed"] not in {r["seed"] for r in rows}, new
+    assert 0 < float(new["impact_offset_m"]), new
+    after = key_values(os.path.join(more, "v50.txt"))
+    counts = new["outcome"] in ("perforation", "rebound", "embedded")
+    assert int(after["shots"]) == len(rows) + 1, after
+    assert int(after["counted_shots"]) == int(before["counted_shots"]) + counts, after
+    bad = subprocess.run([exe, "v50", deck, "--output", os.path.join(work, "bad_added"), "--set",
+                          "Ballistic Limit/Added Velocities=20"], env=env, capture_output=True,
+                         text=True, timeout=60)
+    assert bad.returncode != 0 and "Added Velocities" in bad.stderr, bad.stderr
+    print(f"an added shot at {speed:.2f} m/s: {new['outcome']}, seed {new['seed']}; the "
+          f"{len(rows)} earlier shots kept; a speed without its unit refused")
+
+
 def resumes_a_shot_cut_off(exe, deck, work, env):
     """A kill in the middle of the last ensemble shot, after its checkpoint: --resume goes on
     from that checkpoint (not from t = 0) and the series ends as one that never stopped: the
@@ -261,8 +295,9 @@ def main():
         same_series(first, second)
         print("a second run reproduces every shot bitwise")
         reports_a_series_stopped_part_way(exe, deck, work, env)
+        adds_shots_to_a_finished_series(exe, deck, work, env)
         resumes_a_shot_cut_off(exe, deck, work, env)
-        print("5 passed, 0 failed")
+        print("6 passed, 0 failed")
         return
     log = series(launcher + [exe], deck, second, env, ["--groups", "2"])
     assert "2 groups of ranks at once" in log, log
@@ -288,8 +323,9 @@ def main():
     same_series(first, second)
     print("resumed after a kill: the same table")
     reports_a_series_stopped_part_way(exe, deck, work, env)
+    adds_shots_to_a_finished_series(exe, deck, work, env)
     resumes_a_shot_cut_off(exe, deck, work, env)
-    print("6 passed, 0 failed")
+    print("7 passed, 0 failed")
 
 
 if __name__ == "__main__":
