@@ -603,6 +603,7 @@ std::size_t Simulation::node_bytes() const {
   }
   bytes += (nodes_.material.span() + nodes_.region.span()) * sizeof(int);
   for (const auto& model : bond_models_) bytes += model->node_bytes();
+  if (inertia_) bytes += inertia_->bytes() + a_.span() * sizeof(double);
   return bytes;
 }
 

@@ -213,4 +213,10 @@ double InterplyInertia::added_kinetic_energy(const VectorField& v) const {
   return energy;
 }
 
+std::size_t InterplyInertia::bytes() const {
+  return column_begin_.span() * sizeof(std::int64_t) + order_.span() * sizeof(int) +
+         link_bond_.span() * sizeof(std::int64_t) +
+         (link_stiffness_.span() + link_weight_.span() + sweep_.span()) * sizeof(double);
+}
+
 }  // namespace pdimpact

@@ -65,8 +65,9 @@ struct LaminaView {
     std::int64_t first, last;
     double second;
   };
-  KOKKOS_FORCEINLINE_FUNCTION Group group(std::int64_t k, std::int64_t mid) const {
-    const std::int64_t first = m.group_bond(k), next = m.group_bond(k + 1);
+  KOKKOS_FORCEINLINE_FUNCTION static Group group(const std::int64_t* __restrict group_bond,
+                                                 std::int64_t k, std::int64_t mid) {
+    const std::int64_t first = group_bond[k], next = group_bond[k + 1];
     const std::int64_t last = (next < mid ? next : mid) - 1;
     return Group{first, last, last > first ? 1.0 : 0.0};
   }
@@ -119,8 +120,11 @@ struct LaminaView {
     double nx0 = 0, nx1 = 0, nx2 = 0, ny0 = 0, ny1 = 0, ny2 = 0;
     bool intact = true;
     FitSums fit;
-    for (auto k = m.group_offsets(i); k < m.group_offsets(i + 1); ++k) {
-      const Group g = group(k, mid);
+    const std::int64_t* __restrict group_bond = m.group_bond.data();
+    const double* __restrict reference = with_fit ? m.fit_reference.data() : nullptr;
+    const std::int64_t first_group = m.group_offsets(i), end_group = m.group_offsets(i + 1);
+    for (auto k = first_group; k < end_group; ++k) {
+      const Group g = group(group_bond, k, mid);
       const std::size_t j = neighbors[g.first];
       const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
@@ -144,7 +148,7 @@ struct LaminaView {
       if (with_fit) {
         double P[layer_fit::kTerms];
         layer_fit::basis(p0, p1, inv_h, P);
-        const double wz = w * il, z0 = m.fit_reference(g.first, 0), Y[3] = {e0, e1, e2};
+        const double wz = w * il, z0 = reference[2 * g.first], Y[3] = {e0, e1, e2};
         for (int q = 0; q < layer_fit::kTerms; ++q) {
           for (int d = 0; d < 3; ++d) fit.PY[q][d] += wz * P[q] * Y[d];
           fit.Pz0[q] += wz * P[q] * z0;
@@ -729,10 +733,13 @@ struct LaminaView {
       layer_normal(i, ni);
       for (int k = 0; k < kFit; ++k) fi[k] = fits[kFit * i + k];
     }
+    const std::int64_t* __restrict group_bond = m.group_bond.data();
+    const double* __restrict reference = with_control ? m.fit_reference.data() : nullptr;
+    const std::int64_t first_group = m.group_offsets(i), end_group = m.group_offsets(i + 1);
     double f0 = 0, f1 = 0, f2 = 0;
     PDIMPACT_SIMD8_SUM(f0, f1, f2)
-    for (auto k = m.group_offsets(i); k < m.group_offsets(i + 1); ++k) {
-      const Group g = group(k, mid);
+    for (auto k = first_group; k < end_group; ++k) {
+      const Group g = group(group_bond, k, mid);
       const std::size_t j = neighbors[g.first];
       const double e0 = yp[3 * j] - yi0, e1 = yp[3 * j + 1] - yi1, e2 = yp[3 * j + 2] - yi2;
       const double r = sqrt_(e0 * e0 + e1 * e1 + e2 * e2);
@@ -768,8 +775,8 @@ struct LaminaView {
         layer_fit::basis(a0, a1, inv_h, P);
         const double* nj = layer + kRecord * j + layer_frame::kN;
         const double* fj = fits + kFit * j;
-        double r_ij = ni[0] * e0 + ni[1] * e1 + ni[2] * e2 - m.fit_reference(g.first, 0);
-        double r_ji = -(nj[0] * e0 + nj[1] * e1 + nj[2] * e2) - m.fit_reference(g.first, 1);
+        double r_ij = ni[0] * e0 + ni[1] * e1 + ni[2] * e2 - reference[2 * g.first];
+        double r_ji = -(nj[0] * e0 + nj[1] * e1 + nj[2] * e2) - reference[2 * g.first + 1];
         for (int q = 0; q < kFit; ++q) {
           r_ij -= fi[q] * P[q];
           r_ji -= fj[q] * (q < 2 ? -P[q] : P[q]);  // P(-p): the linear terms change sign

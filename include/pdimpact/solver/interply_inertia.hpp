@@ -57,6 +57,8 @@ class InterplyInertia {
   double added_kinetic_energy(const VectorField& v) const;
   std::int64_t columns() const { return static_cast<std::int64_t>(column_begin_.extent(0)) - 1; }
   int longest_column() const { return longest_; }
+  /// The bytes of its own arrays (columns, links, scratch).
+  std::size_t bytes() const;
 
  private:
   LaminaModel model_;
