@@ -115,6 +115,12 @@ add_test(NAME cli_threads_1_vs_2_interply_inertia
           ${CMAKE_CURRENT_BINARY_DIR}/threads_inertia --velocity "0 0 -800 ft/s"
           --rate-time "0.16 us" --set "Solver/Interply Inertia=0.5" --end-time "0.1 ms"
           --set "Solver/Maximum Extension=0 s")
+add_test(NAME cli_threads_1_vs_2_contact_substeps
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
+          ${CMAKE_CURRENT_BINARY_DIR}/threads_substeps --velocity "0 0 -800 ft/s"
+          --set "Solver/Contact Substeps=2" --set "Solver/Interply Inertia=0.5"
+          --set "Impactor/Contact Stiffness Factor=0.3")
 add_test(NAME cli_checkpoint_restart
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_check)
@@ -126,6 +132,10 @@ add_test(NAME cli_checkpoint_restart_interply_inertia
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_inertia
           --velocity "0 0 -800 ft/s" --rate-time "0.16 us" --inertia 0.5)
+add_test(NAME cli_checkpoint_restart_contact_substeps
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_substeps
+          --velocity "0 0 -800 ft/s" --substeps 2)
 add_test(NAME cli_coupon_tension_0
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_coupon.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/coupons/tension_0.xml ${CMAKE_CURRENT_BINARY_DIR}/coupon_0
@@ -226,6 +236,11 @@ add_test(NAME mpi_1_vs_2_ranks_interply_inertia
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_inertia
           --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s" --rate-time "0.16 us"
           --set "Solver/Interply Inertia=0.5")
+add_test(NAME mpi_1_vs_2_ranks_contact_substeps
+  COMMAND ${PDIMPACT_PYTHON} ${regression}/compare_runs.py $<TARGET_FILE:pdimpact>
+          ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_substeps
+          --mpiexec ${PDIMPACT_MPIEXEC_2} --velocity "0 0 -800 ft/s"
+          --set "Solver/Contact Substeps=2")
 add_test(NAME mpi_bad_launches
   COMMAND ${regression}/check_bad_launches.sh $<TARGET_FILE:pdimpact> "${MPIEXEC_EXECUTABLE}"
           ${regression}/decks ${CMAKE_CURRENT_BINARY_DIR}/bad_launches)
@@ -254,6 +269,7 @@ add_test(NAME mpi_checkpoint_2_ranks_restart_1_stringer_noodle
 # transport ("Read -1, expected ..."): copy through shared buffers instead (tests only).
 set_tests_properties(mpi_1_vs_2_ranks_pmb mpi_1_vs_2_ranks_laminate_coupon
   mpi_1_vs_2_ranks_flat_panel_impact mpi_1_vs_2_ranks_stringer_impact
-  mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_1_vs_2_ranks_interply_inertia mpi_bad_launches mpi_v50_series_and_resume
+  mpi_1_vs_3_ranks_flat_panel_impact mpi_1_vs_2_ranks_rate_term mpi_1_vs_2_ranks_interply_inertia
+  mpi_1_vs_2_ranks_contact_substeps mpi_bad_launches mpi_v50_series_and_resume
   mpi_v50_ensemble_groups_and_resume mpi_full_disk_ends_every_rank mpi_checkpoint_2_ranks_restart_1
   mpi_checkpoint_2_ranks_restart_1_stringer_noodle PROPERTIES ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")

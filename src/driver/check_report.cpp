@@ -235,6 +235,13 @@ void Simulation::print_check(std::ostream& os) const {
      << format(silling_askari_dt_, units::kTime) << ")\n"
      << "  time step:             " << format(dt_, units::kTime) << " (safety factor "
      << safety_factor_ << ")\n";
+  if (contact_term_) {
+    os << "  contact substeps:      " << contact_substeps_ << " of "
+       << format(dt_ / contact_substeps_, units::kTime) << "; the penalty spring's omega dt "
+       << 2 * dt_ / contact_step_ << " (at most "
+       << 2.5 * std::sqrt(1 - safety_factor_ * safety_factor_)
+       << "); the stable step above leaves the spring out\n";
+  }
   if (inertia_) {
     os << "  interply inertia:      the mass gains " << inertia_->beta() / (dt_ * dt_)
        << " dt^2 K_ip (made for a step of " << format(inertia_made_for_, units::kTime)

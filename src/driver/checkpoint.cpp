@@ -13,7 +13,8 @@
 namespace pdimpact {
 namespace {
 
-const char* const kFields[] = {"displacement", "velocity", "position", "force"};
+/// The node fields a checkpoint holds (Simulation::checkpoint_fields, in this order).
+const char* const kFields[] = {"displacement", "velocity", "position", "force", "contact_force"};
 constexpr int kImpactorValues = 11;  // position, velocity, force, contact energy, peak force
 
 /// A bond array's values (one per local bond) in this rank's even block of the global order
@@ -52,14 +53,21 @@ struct BondBlocks {
 
 }  // namespace
 
+std::vector<VectorField> Simulation::checkpoint_fields() const {
+  // The contact's forces in substeps are its last substep's (friction reads the velocity then).
+  if (contact_term_) return {u_, v_, y_, f_, f_contact_};
+  return {u_, v_, y_, f_};
+}
+
 void Simulation::write_checkpoint(const std::string& path) const {
   // All ranks write one file together (parallel HDF5): each its block of the nodes and of the
   // stored bonds, in global order.
   const int rank = comm::rank(), ranks = comm::size();
   const RowBlock nodes = even_block(global_nodes_, rank, ranks);
-  const VectorField fields[] = {u_, v_, y_, f_};
-  std::vector<double> block[4];
-  for (int k = 0; k < 4; ++k) block[k] = collect_nodes(fields[k], partition_, global_nodes_);
+  const std::vector<VectorField> fields = checkpoint_fields();
+  const int count = static_cast<int>(fields.size());
+  std::vector<std::vector<double>> block(count);
+  for (int k = 0; k < count; ++k) block[k] = collect_nodes(fields[k], partition_, global_nodes_);
   // Each bond model's broken flags and state, in its own bonds' global order.
   std::vector<BondBlocks> bond_blocks(bond_models_.size());
   for (std::size_t k = 0; k < bond_models_.size(); ++k) {
@@ -76,7 +84,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
   const double overlap = short_range_energy();       // collective
   const double wall =
       earlier_wall_seconds_ < 0 ? -1.0 : comm::max(earlier_wall_seconds_ + run_timer_.seconds());
-  double bytes = 4 * 3 * 8.0 * global_nodes_ + kImpactorValues * 8.0;
+  double bytes = count * 3 * 8.0 * global_nodes_ + kImpactorValues * 8.0;
   for (std::size_t k = 0; k < bond_models_.size(); ++k) {
     bytes += checkpoint_rows_[k].global * (1 + 8.0 * bond_blocks[k].state.size());
   }
@@ -92,7 +100,7 @@ void Simulation::write_checkpoint(const std::string& path) const {
     file.attribute("short_range_energy", overlap);
     file.attribute("wall_time", wall);  // the run's to here, the slowest rank's (< 0: unknown)
     file.attribute("physics_fingerprint", static_cast<double>(physics_fingerprint_));
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < count; ++k) {
       file.dataset_rows(kFields[k], H5T_NATIVE_DOUBLE, block[k].data(), global_nodes_, 3,
                         nodes.first, nodes.count);
     }
@@ -142,10 +150,10 @@ void Simulation::restore_checkpoint(const std::string& path) {
   }
   const std::vector<std::int64_t> local_nodes(partition_.local_to_global.begin(),
                                               partition_.local_to_global.end());
-  const VectorField fields[] = {u_, v_, y_, f_};
+  const std::vector<VectorField> fields = checkpoint_fields();
   a_current_ = false;  // the accelerations follow from the restored forces
   std::vector<double> block(static_cast<std::size_t>(nodes.count) * 3);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < static_cast<int>(fields.size()); ++k) {
     file.read_rows(kFields[k], H5T_NATIVE_DOUBLE, block.data(), global_nodes_, 3, nodes.first,
                    nodes.count);
     const std::vector<double> rows = fetch_rows(block, 3, global_nodes_, local_nodes);

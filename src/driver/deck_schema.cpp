@@ -92,6 +92,16 @@ input::SchemaPtr solver_schema() {
           "1 change their mass by about alpha (dt omega)^2. Needs Stable Step = Highest Mode "
           "and interply pairs in columns on one rank. 0: off",
           "0", non_negative())
+      .integer(
+          "Contact Substeps",
+          "With an impactor: the contact penalty is integrated in this many substeps a step "
+          "(impulse multiple time stepping, r-RESPA: the other forces kick at the step's ends, "
+          "the contact at each substep's), so that the stable step is the other forces' "
+          "alone. Needs the spring's omega dt = 2 dt / (2 sqrt(rho V / k)) <= 2.5 sqrt(1 - "
+          "s^2), s the Safety Factor (beyond, substeps resonate), else refused; `pdimpact "
+          "check` prints both. 1: the contact is a force like the others and its spring "
+          "enters the stable step",
+          "1", at_least(1))
       .real("Safety Factor", "Fraction of the stable time step used", "0.8",
             above_zero_at_most(1.0))
       .boolean("Force Time Step", "Accept a Time Step above the stable limit (unsafe)", false)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -134,9 +135,13 @@ Simulation::Simulation(const input::Deck& deck)
   }
 
   double contact_spring = 0;
+  contact_substeps_ = solver.integer("Contact Substeps");
   if (root.has_sublist("Impactor")) {
     impactor_ = read_impactor(root.sublist("Impactor"), node_stiffness());
-    contact_spring = impactor_->contact_stiffness;
+    // With substeps the spring is the substep's to satisfy, not the step's.
+    contact_spring = contact_substeps_ > 1 ? 0.0 : impactor_->contact_stiffness;
+  } else if (contact_substeps_ > 1) {
+    solver.fail("Contact Substeps", "needs an Impactor (it integrates the impactor's contact)");
   }
   double short_range_stiffness = 0;
   if (root.has_sublist("Short-Range Forces")) {
@@ -188,6 +193,24 @@ Simulation::Simulation(const input::Deck& deck)
   safety_factor_ = time.safety_factor;
   dt_ = time.dt;
   total_steps_ = time.total_steps;
+  if (contact_substeps_ > 1) {
+    // Impulse multiple time stepping resonates where the spring's period nears the step: in a
+    // chain of bonds at the Safety Factor s of their bound, with a spring on every node, two
+    // substeps stay stable to omega dt = 2.45, 2.05, 1.70, 1.25 at s = 0.5, 0.7, 0.8, 0.9
+    // (perf/README.md); 2.5 sqrt(1 - s^2) keeps 10 % from that.
+    contact_step_ = contact_spring_step();
+    const double omega_dt = 2 * dt_ / contact_step_;
+    const double limit = 2.5 * std::sqrt(1 - safety_factor_ * safety_factor_);
+    if (omega_dt > limit) {
+      solver.fail("Contact Substeps",
+                  "the contact spring's omega dt = " + std::to_string(omega_dt) + " at the step " +
+                      units::format(dt_, units::kTime) + " exceeds " + std::to_string(limit) +
+                      " (2.5 sqrt(1 - s^2), s the Safety Factor), where substeps resonate; "
+                      "lower Impactor/Contact Stiffness Factor or the Safety Factor, or give 1");
+    }
+    f_contact_ = VectorField("pdimpact::f_contact", n);
+    if (inertia_) a_contact_ = VectorField("pdimpact::a_contact", n);
+  }
 
   for (const auto& bc : conditions_) {
     if (bc.type == BoundaryCondition::Type::InitialVelocity) {
@@ -210,6 +233,7 @@ Simulation::Simulation(const input::Deck& deck)
   assemble_force_terms();
   apply_constraints(0.0);
   compute_forces();
+  if (contact_term_) compute_contact();
   if (impactor_) {
     check_impactor_path(root.sublist("Impactor"), std::max(time.max_steps, total_steps_) * dt_);
     shot_.emplace(*impactor_, nodes_.x, grid_spacing_, solver.boolean("Rebound At Reversal"),
@@ -400,7 +424,11 @@ void Simulation::assemble_force_terms() {
       [](const BoundaryCondition& bc) { return bc.type == BoundaryCondition::Type::BodyForce; });
   if (body_forces) force_terms_.push_back(std::make_unique<BodyForces>(conditions_, node_sets_));
   if (short_range_) force_terms_.push_back(std::make_unique<ShortRangeTerm>(*short_range_));
-  if (impactor_) force_terms_.push_back(std::make_unique<ImpactorContact>(*impactor_));
+  if (impactor_ && contact_substeps_ > 1) {
+    contact_term_ = std::make_unique<ImpactorContact>(*impactor_);
+  } else if (impactor_) {
+    force_terms_.push_back(std::make_unique<ImpactorContact>(*impactor_));
+  }
 }
 
 BondModelInput Simulation::bond_model_input() const {
@@ -436,6 +464,41 @@ void Simulation::compute_forces() {
   for (const auto& term : force_terms_) timers_.time(term->phase(), [&] { term->add(in, f_); });
 }
 
+void Simulation::compute_contact() {
+  timers_.time(contact_term_->phase(), [&] {
+    Kokkos::deep_copy(f_contact_, 0.0);
+    const ForceInput in{y_, v_, nodes_.volume, nodes_.global_id, nodes_.owned, time_};
+    contact_term_->add(in, f_contact_);
+  });
+}
+
+void Simulation::kick_contact(double h) {
+  timers_.time("integration", [&] {
+    if (!inertia_) {
+      half_kick(v_, f_contact_, properties_.density, h, nodes_.owned);
+      return;
+    }
+    inertia_->solve(f_contact_, a_contact_);
+    add_scaled(v_, a_contact_, h, nodes_.owned);
+  });
+  kick_impactor(h);
+}
+
+double Simulation::contact_spring_step() const {
+  const double k = impactor_->contact_stiffness;
+  const ScalarField density = properties_.density, volume = nodes_.volume;
+  double low = std::numeric_limits<double>::infinity();
+  Kokkos::parallel_reduce(
+      "pdimpact::contact_spring_step", NodeRange(0, nodes_.owned),
+      KOKKOS_LAMBDA(int i, double& least) {
+        const double m = density(i) * volume(i);  // (the added mass only lengthens it)
+        const double step = m > 0 && k > 0 ? 2 * sqrt_(m / k) : least;
+        least = step < least ? step : least;
+      },
+      Kokkos::Min<double>(low));
+  return comm::min(low);
+}
+
 void Simulation::kick_impactor(double h) {
   if (!impactor_) return;
   for (int d = 0; d < 3; ++d) impactor_->velocity[d] += h * impactor_->force[d] / impactor_->mass;
@@ -462,8 +525,48 @@ void Simulation::kick(double h) {
   });
 }
 
+void Simulation::step_with_contact_substeps() {
+  const int n = nodes_.owned;
+  const double h = dt_ / contact_substeps_;
+  kick(0.5 * dt_);  // the forces but the contact's
+  timers_.time("integration", [&] {
+    if (lamina_) Kokkos::deep_copy(y_previous_, y_);
+  });
+  for (int s = 0; s < contact_substeps_; ++s) {
+    kick_contact(0.5 * h);
+    apply_constraints(time_ + (s + 0.5) * h);
+    timers_.time("integration", [&] { drift(u_, y_, nodes_.x, v_, h, n); });
+    for (int d = 0; d < 3; ++d) impactor_->position[d] += h * impactor_->velocity[d];
+    compute_contact();
+    kick_contact(0.5 * h);
+  }
+  time_ += dt_;
+  ++step_;
+  compute_forces();
+  kick(0.5 * dt_);
+  apply_constraints(time_);
+}
+
 void Simulation::step() {
   const int n = nodes_.owned;
+  if (contact_substeps_ > 1) {
+    step_with_contact_substeps();
+  } else {
+    step_with_one_kick(n);
+  }
+  if (!viscous_) return;
+  timers_.time("rate term", [&] {
+    // The substep acts with the lumped mass; what it takes from the added mass's kinetic
+    // energy is dissipated too.
+    const double added = inertia_ ? inertia_->added_kinetic_energy(v_) : 0.0;
+    viscous_->apply(y_, v_, partition_.halo);
+    if (inertia_) {
+      viscous_->set_dissipated(viscous_->dissipated() + added - inertia_->added_kinetic_energy(v_));
+    }
+  });
+}
+
+void Simulation::step_with_one_kick(int n) {
   kick(0.5 * dt_);
   kick_impactor(0.5 * dt_);
   apply_constraints(time_ + 0.5 * dt_);
@@ -480,16 +583,6 @@ void Simulation::step() {
   kick(0.5 * dt_);
   kick_impactor(0.5 * dt_);
   apply_constraints(time_);
-  if (!viscous_) return;
-  timers_.time("rate term", [&] {
-    // The substep acts with the lumped mass; what it takes from the added mass's kinetic
-    // energy is dissipated too.
-    const double added = inertia_ ? inertia_->added_kinetic_energy(v_) : 0.0;
-    viscous_->apply(y_, v_, partition_.halo);
-    if (inertia_) {
-      viscous_->set_dissipated(viscous_->dissipated() + added - inertia_->added_kinetic_energy(v_));
-    }
-  });
 }
 
 double Simulation::viscous_dissipation() const {

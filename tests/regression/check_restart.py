@@ -15,11 +15,12 @@ time step match (the impactor 1 % faster; the checkpoint's deck fingerprint).
 With --velocity and --rate-time the deck's copy gets that impactor velocity and a Rate Time in
 its material (compare_runs.py's deck_copy): a laminate impact then also carries the rate term's
 dissipation and the interply pairs' cohesive damage across the restart; with --inertia its
-Solver/Interply Inertia (the added mass's links are remade from the restored damage).
+Solver/Interply Inertia (the added mass's links are remade from the restored damage); with
+--substeps its Solver/Contact Substeps (the checkpoint then carries the contact's forces).
 
 usage: check_restart.py <pdimpact> <impact deck> <work directory> [--mpiexec "<2-rank launcher>"]
                         [--velocity "<impactor velocity>"] [--rate-time "<Rate Time>"]
-                        [--inertia "<Interply Inertia>"]
+                        [--inertia "<Interply Inertia>"] [--substeps "<Contact Substeps>"]
 """
 import csv
 import os
@@ -42,11 +43,14 @@ def main():
     os.makedirs(work, exist_ok=True)
     # A copy in the work directory (its included files keep pointing at the deck's own).
     text = open(deck_copy(deck, work, options.get("--velocity"), options.get("--rate-time"))).read()
+    solver = ('\n    <Parameter name="Interply Inertia" type="double" value="%s"/>'
+              % options["--inertia"] if "--inertia" in options else "")
+    solver += ('\n    <Parameter name="Contact Substeps" type="int" value="%s"/>'
+               % options["--substeps"] if "--substeps" in options else "")
     text, n = re.subn(r'<Parameter name="End Time" type="string" value="[^"]*"/>',
                       '<Parameter name="Number of Steps" type="int" value="600"/>\n'
                       '    <Parameter name="Stop When Decided" type="bool" value="false"/>' +
-                      ('\n    <Parameter name="Interply Inertia" type="double" value="%s"/>'
-                       % options["--inertia"] if "--inertia" in options else ""), text)
+                      solver, text)
     assert n == 1, "the deck should give one End Time"
     text, n = re.subn(r'<Parameter name="History Interval" type="int" value="[^"]*"/>',
                       '<Parameter name="History Interval" type="int" value="10"/>\n'

@@ -1,5 +1,6 @@
 // Rigid impactor in penalty contact with a free elastic PMB plate at low speed:
-// - momentum: what the impactor loses the plate gains (round-off);
+// - momentum: what the impactor loses the plate gains (round-off), also with the contact in
+//   substeps (Solver/Contact Substeps), whose step leaves the spring out;
 // - energy: plate kinetic + strain + impactor kinetic + contact energy stays within 1 % of the
 //   initial kinetic energy;
 // - after the rebound no node lies inside the impactor;
@@ -19,14 +20,17 @@ namespace {
 using test::list;
 using test::param;
 
-TEST(Impactor, SphereOnFreePlateConservesMomentumAndEnergy) {
-  // A 5 mm steel ball 0.01 mm above the top node layer (z = 1.5 mm), falling at 2 m/s.
+/// The rebound of a 5 mm steel ball, 0.01 mm above the top node layer (z = 1.5 mm), falling at
+/// 2 m/s onto a free plate, with `solver` added to the Solver list and `ball` to the
+/// Impactor's; returns the step taken.
+double sphere_rebound_conserves_momentum_and_energy(const std::string& solver,
+                                                    const std::string& extra_ball = "") {
   const std::string ball = param("Shape", "Sphere") + param("Radius", "5 mm") +
                            param("Density", "7850 kg/m^3") + param("Position", "0 0 6.51 mm") +
-                           param("Velocity", "0 0 -2 m/s");
+                           param("Velocity", "0 0 -2 m/s") + extra_ball;
   test::PlateDeck deck;
   deck.extra = list("Impactor", ball);
-  deck.solver = param("Number of Steps", "3000", "int");  // the steps taken below, at most
+  deck.solver = param("Number of Steps", "3000", "int") + solver;  // the steps taken, at most
   Simulation sim(deck.deck());
   const RigidImpactor& imp = *sim.impactor();
   const double e0 =
@@ -43,7 +47,7 @@ TEST(Impactor, SphereOnFreePlateConservesMomentumAndEnergy) {
     touched = touched || imp.contact_energy > 0;
     released = touched && imp.contact_energy == 0 && imp.velocity[2] > 0;
   }
-  ASSERT_TRUE(released) << "the ball should rebound within 3000 steps";
+  EXPECT_TRUE(released) << "the ball should rebound within 3000 steps";
   EXPECT_GT(max_contact, 0.01 * e0);
   EXPECT_LT(max_error, 0.01);
   const auto plate = sim.linear_momentum();
@@ -56,10 +60,29 @@ TEST(Impactor, SphereOnFreePlateConservesMomentumAndEnergy) {
     const double p[3] = {y(i, 0) - imp.position[0], y(i, 1) - imp.position[1],
                          y(i, 2) - imp.position[2]};
     double n[3];
-    ASSERT_LE(imp.shape.penetration(p, imp.axis.data(), n), 0.0) << "node " << i;
+    EXPECT_LE(imp.shape.penetration(p, imp.axis.data(), n), 0.0) << "node " << i;
   }
-  std::printf("rebound: energy error %.2e, impactor %.3f -> %.3f m/s\n", max_error, p0 / imp.mass,
-              impactor / imp.mass);
+  std::printf("rebound: dt %.3e s, energy error %.2e, impactor %.3f -> %.3f m/s\n", sim.time_step(),
+              max_error, p0 / imp.mass, impactor / imp.mass);
+  return sim.time_step();
+}
+
+TEST(Impactor, SphereOnFreePlateConservesMomentumAndEnergy) {
+  sphere_rebound_conserves_momentum_and_energy("");
+}
+
+TEST(Impactor, ContactInSubstepsLeavesTheStepToTheBondsAndConservesMomentumAndEnergy) {
+  // The same rebound with the paper decks' softer penalty (a tenth of the default, whose
+  // omega dt at the bonds' step is 2.2, beyond the 1.5 where substeps resonate: refused), the
+  // contact in 3 substeps (Solver/Contact Substeps): the step is the bonds' alone, longer than
+  // with the spring in it, and the balance holds within the same 1 %.
+  const std::string soft = param("Contact Stiffness Factor", "0.1", "double");
+  const double one = sphere_rebound_conserves_momentum_and_energy("", soft);
+  const double three =
+      sphere_rebound_conserves_momentum_and_energy(param("Contact Substeps", "3", "int"), soft);
+  EXPECT_GT(three, 1.05 * one);
+  EXPECT_THROW(sphere_rebound_conserves_momentum_and_energy(param("Contact Substeps", "3", "int")),
+               InputError);
 }
 
 TEST(Impactor, ShapesPenetrationDepths) {

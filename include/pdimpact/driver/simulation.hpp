@@ -167,6 +167,18 @@ class Simulation {
   void apply_constraints(double time);
   /// Impactor velocity += h F / M.
   void kick_impactor(double h);
+  /// With Contact Substeps > 1: the contact force densities into f_contact_ (and the
+  /// impactor's force), and the kick v += h M^-1 f_contact_ (M*^-1 with the interply inertia).
+  void compute_contact();
+  void kick_contact(double h);
+  /// The node fields a checkpoint holds: u, v, y, f and the contact's force in substeps.
+  std::vector<VectorField> checkpoint_fields() const;
+  /// One velocity Verlet step of all forces (`n` owned nodes), or with the contact in
+  /// substeps (Solver/Contact Substeps), each before the rate term's split step.
+  void step_with_one_kick(int n);
+  void step_with_contact_substeps();
+  /// The penalty spring's own stable step 2 sqrt(rho V / k), least over the nodes [s].
+  double contact_spring_step() const;
   /// Silling-Askari stable step of the bond models with a contact spring and extra stiffness.
   double stable_step(double node_spring, double extra_per_volume) const;
   /// The highest squared angular frequency [1/s^2] of the bond models' forces linearised
@@ -262,6 +274,12 @@ class Simulation {
   };
   std::vector<CheckpointRows> checkpoint_rows_;
   std::vector<std::unique_ptr<ForceTerm>> force_terms_;  // after the bond models, in order
+  // Solver/Contact Substeps > 1: the contact term kept out of force_terms_, its force
+  // densities and (with the interply inertia) its accelerations.
+  int contact_substeps_ = 1;
+  std::unique_ptr<ForceTerm> contact_term_;
+  VectorField f_contact_, a_contact_;
+  double contact_step_ = 0;  // contact_spring_step(), for `check`
 
   VectorField u_, v_, y_, f_;
   VectorField y_previous_;  // with a lamina: the positions before this step's drift
