@@ -120,7 +120,7 @@ add_test(NAME cli_threads_1_vs_2_contact_substeps
           ${PROJECT_SOURCE_DIR}/xml/impact/flat_panel_quick.xml
           ${CMAKE_CURRENT_BINARY_DIR}/threads_substeps --velocity "0 0 -800 ft/s"
           --set "Solver/Contact Substeps=2" --set "Solver/Interply Inertia=0.5"
-          --set "Impactor/Contact Stiffness Factor=0.3")
+          --set "Impactor/Contact Stiffness Factor=0.3" --set "Solver/Safety Factor=0.6")
 add_test(NAME cli_checkpoint_restart
   COMMAND ${PDIMPACT_PYTHON} ${regression}/check_restart.py $<TARGET_FILE:pdimpact>
           ${PROJECT_SOURCE_DIR}/xml/impact/pmb_plate_quick.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_check)

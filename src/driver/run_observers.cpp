@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "pdimpact/contact/impactor_surface.hpp"
+#include "pdimpact/core/error.hpp"
 #include "pdimpact/driver/simulation.hpp"
 #include "pdimpact/parallel/comm.hpp"
 #include "pdimpact/parallel/gather.hpp"
@@ -104,10 +106,29 @@ void HistoryObserver::after_step(const StepEvent& e) {
 }
 
 void HistoryObserver::record() {
+  std::vector<double> row;
   sim_.timers().time("output", [&] {
-    const std::vector<double> row = sim_.history_row();  // collective
+    row = sim_.history_row();  // collective
     if (history_) history_->row(row);
   });
+  const double total = row[kHistoryTotalEnergy];  // the same on every rank
+  if (!recorded_) {
+    first_total_ = total;
+    recorded_ = true;
+    return;
+  }
+  const double grown = total - first_total_;
+  if (sim_.closed_system() && first_total_ > 0 && grown > kEnergyGrowth * first_total_) {
+    std::ostringstream os;
+    os << "the total energy grew from " << first_total_ << " J to " << total << " J by step "
+       << sim_.step_count() << " (t = " << row[1]
+       << " s) with no boundary condition doing work: the integration is unstable (a step too "
+          "long for the state the run reached); lower Solver/Safety Factor"
+       << (sim_.contact_substeps() > 1 ? " or give Solver/Contact Substeps 1" : "")
+       << " (history.csv.partial holds the rows to here)";
+    history_.reset();  // flushed, and left partial: the run did not end
+    throw RunError(os.str());
+  }
 }
 
 void HistoryObserver::finish() {

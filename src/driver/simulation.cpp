@@ -706,6 +706,13 @@ std::size_t Simulation::bond_bytes() const {
   return bytes;
 }
 
+bool Simulation::closed_system() const {
+  using Type = BoundaryCondition::Type;
+  return std::none_of(conditions_.begin(), conditions_.end(), [](const BoundaryCondition& bc) {
+    return bc.type == Type::PrescribedVelocity || bc.type == Type::BodyForce;
+  });
+}
+
 std::vector<std::string> Simulation::history_columns() const {
   std::vector<std::string> c = {
       "step", "time_s", "kinetic_energy_J", "strain_energy_J", "total_energy_J", "broken_bonds"};

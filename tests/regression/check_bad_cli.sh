@@ -91,6 +91,16 @@ if grep -q "^outcome: rebound" "$work/slow/summary.txt" 2>/dev/null; then
 else
   echo "FAIL run --set: $(grep outcome "$work/slow/summary.txt" 2>&1)"; failures=$((failures + 1))
 fi
+# A forced step 5x the stable one (Force Time Step): the run ends as unstable (exit 3) once its
+# energy grows, leaving its history partial and no summary, instead of reporting a shot.
+expect 3 "the total energy grew from" "$exe" run "$deck" --output "$work/unstable" \
+  --set "Solver/Time Step=1 us" --set "Solver/Force Time Step=true" --set "Output/Snapshots=0"
+checked=$((checked + 1))
+if [ -f "$work/unstable/history.csv.partial" ] && [ ! -f "$work/unstable/summary.txt" ]; then
+  echo "ok   the unstable run leaves history.csv.partial and no summary"
+else
+  echo "FAIL the unstable run's files: $(ls "$work/unstable" | tr '\n' ' ')"; failures=$((failures + 1))
+fi
 # Accepted but maybe not meant: warned about in check (exit 0).
 sed 's|name="Length" type="string" value="20 mm"|name="Length" type="string" value="20.1 mm"|' \
   "$deck" >"$work/adjusted_spacing.xml"

@@ -70,9 +70,13 @@ class SnapshotObserver final : public RunObserver {
 };
 
 /// A history row (Simulation::history_row, collective) every History Interval steps and at the
-/// last; rank 0 writes history.csv.
+/// last; rank 0 writes history.csv. Where no boundary condition does work
+/// (Simulation::closed_system), a total energy that has grown by more than kEnergyGrowth of its
+/// first row's ends the run with a RunError: explicit integration gone unstable creates energy,
+/// and its results are not a shot's.
 class HistoryObserver final : public RunObserver {
  public:
+  static constexpr double kEnergyGrowth = 0.05;
   HistoryObserver(Simulation& sim, const std::string& directory, int interval);
   void start() override { record(); }
   void after_step(const StepEvent& e) override;
@@ -83,6 +87,8 @@ class HistoryObserver final : public RunObserver {
   Simulation& sim_;
   int interval_;
   std::optional<output::HistoryWriter> history_;
+  double first_total_ = 0;
+  bool recorded_ = false;
 };
 
 /// checkpoint.h5 every `interval` steps but at the last (collective).

@@ -37,6 +37,10 @@
 
 namespace pdimpact {
 
+/// The column of Simulation::history_row with the total energy (after step, time, kinetic and
+/// strain energy).
+constexpr int kHistoryTotalEnergy = 4;
+
 struct RunSummary {
   long steps = 0;
   double time = 0;
@@ -90,6 +94,11 @@ class Simulation {
   long total_steps() const { return total_steps_; }
   double time() const { return time_; }
   double time_step() const { return dt_; }
+  int contact_substeps() const { return contact_substeps_; }
+  /// Whether no boundary condition does work (Fixed supports and initial velocities only, no
+  /// prescribed velocity or body force): the total energy of history_row can then only fall
+  /// (dissipation is in it), to the integration's error.
+  bool closed_system() const;
   double stable_time_step() const { return stable_dt_; }
   double horizon() const { return horizon_; }
   double grid_spacing() const { return grid_spacing_; }
