@@ -15,12 +15,13 @@ case $series in
     # The flat deck with its Interply Inertia (2026-12-25): 365 ft/s rebounded and 400 ft/s
     # perforated in single runs, then the ensemble as the lumped series (docs/results/
     # flat_h3_shots) had it, centred on that bracket's middle (382.5 ft/s); V50 came out near
-    # its lower end, so three added shots below it (Added Velocities, binary
-    # pdimpact_48462a5_added: the series' code with that parameter).
+    # its lower end, so added shots below it (Added Velocities, binary pdimpact_48462a5_added:
+    # the series' code with that parameter): 350 355 360, then 340 345 ft/s to close the
+    # interval's lower side (new speeds go at the list's end: the shots keep their numbers).
     deck=xml/impact/flat_panel_paper.xml
     settings=("Ballistic Limit/Velocities=365 400 ft/s" "Ballistic Limit/Tolerance=10 ft/s"
               "Ballistic Limit/Ensemble Shots=8" "Ballistic Limit/Ensemble Spread=20 ft/s"
-              "Ballistic Limit/Added Velocities=350 355 360 ft/s"
+              "Ballistic Limit/Added Velocities=350 355 360 340 345 ft/s"
               "Ballistic Limit/Impact Point Scatter=0.1 in" "Ballistic Limit/Obliquity Scatter=2 deg"
               "Output/Checkpoint Interval=1000") ;;
   stringer_h3)
