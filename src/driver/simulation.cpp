@@ -473,6 +473,7 @@ void Simulation::compute_contact() {
 }
 
 void Simulation::kick_contact(double h) {
+  if (impactor_->contact_energy == 0) return;  // no node inside: the force is zero everywhere
   timers_.time("integration", [&] {
     if (!inertia_) {
       half_kick(v_, f_contact_, properties_.density, h, nodes_.owned);
