@@ -549,11 +549,10 @@ void Simulation::step_with_contact_substeps() {
 }
 
 void Simulation::step() {
-  const int n = nodes_.owned;
   if (contact_substeps_ > 1) {
     step_with_contact_substeps();
   } else {
-    step_with_one_kick(n);
+    step_with_one_kick();
   }
   if (!viscous_) return;
   timers_.time("rate term", [&] {
@@ -567,7 +566,8 @@ void Simulation::step() {
   });
 }
 
-void Simulation::step_with_one_kick(int n) {
+void Simulation::step_with_one_kick() {
+  const int n = nodes_.owned;
   kick(0.5 * dt_);
   kick_impactor(0.5 * dt_);
   apply_constraints(time_ + 0.5 * dt_);

@@ -182,9 +182,9 @@ class Simulation {
   void kick_contact(double h);
   /// The node fields a checkpoint holds: u, v, y, f and the contact's force in substeps.
   std::vector<VectorField> checkpoint_fields() const;
-  /// One velocity Verlet step of all forces (`n` owned nodes), or with the contact in
-  /// substeps (Solver/Contact Substeps), each before the rate term's split step.
-  void step_with_one_kick(int n);
+  /// One velocity Verlet step of all forces, or with the contact in substeps (Solver/Contact
+  /// Substeps), each before the rate term's split step.
+  void step_with_one_kick();
   void step_with_contact_substeps();
   /// The penalty spring's own stable step 2 sqrt(rho V / k), least over the nodes [s].
   double contact_spring_step() const;
